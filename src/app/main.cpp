@@ -10,6 +10,10 @@
 //                    [--output DIR] [--section.key=value ...]
 //   dela stable-step CASE.cfg --tables A,B,... [--steps N] [--growth G] [--rel-tol R]
 //                    [--dt-start H] [--output DIR] [--section.key=value ...]
+//   dela work-precision CASE.cfg --tables A,B,...[@key=value] [--levels N] [--refine R]
+//                       [--history COL,...] [--quantity q,...] [--targets E,...] [--stable-steps N]
+//                       [--reference "k=v;k=v"] [--reuse-reference] [--max-wall S]
+//                       [--output DIR] [--section.key=value ...]
 //   dela validate [NAME|all] [--slow] [--output DIR] [--root DIR]
 //   dela regression [NAME|all] [--update] [--root DIR]
 //
@@ -48,6 +52,10 @@ constexpr const char* kUsage =
     "       [--output DIR] [--section.key=value ...]\n"
     "  dela stable-step CASE.cfg --tables A,B,...[@key=value] [--steps N] [--growth G]\n"
     "       [--rel-tol R] [--dt-start H] [--output DIR] [--section.key=value ...]\n"
+    "  dela work-precision CASE.cfg --tables A,B,...[@key=value] [--levels N] [--refine R]\n"
+    "       [--history COL,...] [--quantity q,...] [--targets E,...] [--stable-steps N]\n"
+    "       [--reference \"section.key=v;...\"] [--reuse-reference] [--max-wall SECONDS]\n"
+    "       [--output DIR] [--section.key=value ...]\n"
     "  dela validate [NAME|all] [--slow] [--output DIR] [--root DIR]\n"
     "  dela regression [NAME|all] [--update] [--root DIR]\n"
     "  --no-plots (any command): draw no PNG plots; [output] plots = false does it per case\n";
@@ -286,6 +294,59 @@ int cmd_stable_step(int argc, char** argv) {
   return 0;
 }
 
+int cmd_work_precision(int argc, char** argv) {
+  const Args a = parse(argc, argv, 2,
+                       {"tables", "levels", "refine", "history", "quantity", "targets", "stable-steps",
+                        "reference", "max-wall", "output"},
+                       {"reuse-reference"});
+  tools::WorkPrecisionSpec w;
+  tools::CompareSpec& s = w.compare;
+  s.case_file = need_case(a, "work-precision");
+  if (!std::filesystem::exists(s.case_file))
+    throw InputError(s.case_file.string(), "(file)", "cannot open case file (does it exist?)");
+  s.tables = split_list(a.flags.count("tables") ? a.flags.at("tables") : "");
+  auto integer = [&](const std::string& name, double max) -> std::optional<long> {
+    const auto n = real_flag(a, name, false);
+    if (!n) return std::nullopt;
+    if (*n != std::floor(*n) || *n > max)
+      throw InputError("command line", "--" + name, "must be an integer 1.." + format_real(max) +
+                                                        ", not " + a.flags.at(name));
+    return static_cast<long>(*n);
+  };
+  w.levels = static_cast<int>(integer("levels", 20).value_or(w.levels));
+  w.stable_steps = integer("stable-steps", 1e9).value_or(w.stable_steps);
+  w.refine = real_flag(a, "refine", false).value_or(w.refine);
+  if (a.flags.count("targets")) w.targets = reals_flag(a, "targets");
+  s.max_wall_s = real_flag(a, "max-wall", true).value_or(0.0);
+  s.reuse_reference = a.flags.count("reuse-reference") > 0;
+  if (a.flags.count("history")) s.histories = split_list(a.flags.at("history"));
+  if (a.flags.count("quantity")) s.quantities = split_list(a.flags.at("quantity"));
+  if (a.flags.count("reference")) s.reference = split_list(a.flags.at("reference"), ';');
+  s.overrides = a.overrides;
+  s.output_dir = a.flags.count("output") ? std::filesystem::path(a.flags.at("output"))
+                                         : std::filesystem::path("dela_out") / (s.case_file.stem().string() + "_work_precision");
+  const auto res = tools::work_precision(w);
+  std::size_t tw = 8;
+  for (const auto& r : res.rows) tw = std::max(tw, r.table.size() + 2);
+  std::cout << "error: " << res.error_name << "; cost to reach it in rhs evaluations "
+            << "(s: stability-limited, *: cheapest)\n"
+            << std::left << std::setw(static_cast<int>(tw)) << "table" << std::setw(14) << "stable_dt"
+            << std::setw(8) << "order";
+  for (double e : w.targets) std::cout << std::setw(16) << ("E=" + format_real(e, 3));
+  std::cout << "\n";
+  for (const auto& r : res.rows) {
+    std::cout << std::left << std::setw(static_cast<int>(tw)) << r.table << std::setw(14) << r.stable_dt
+              << std::setw(8) << format_real(r.order, 3);
+    for (const auto& t : r.targets)
+      std::cout << std::setw(16)
+                << (format_real(t.evals, 4) + (t.stability_limited ? " s" : "") + (t.cheapest_evals ? " *" : ""));
+    std::cout << "\n";
+  }
+  std::cout << "wrote " << (s.output_dir / "work_precision_summary.csv").string()
+            << ", work_precision.csv and the PNGs\n";
+  return 0;
+}
+
 int cmd_validate(int argc, char** argv) {
   const Args a = parse(argc, argv, 2, {"output", "root"}, {"slow"});
   const std::string name = a.positional.empty() ? "all" : a.positional.front();
@@ -329,6 +390,7 @@ int main(int argc, char** argv) {
     if (cmd == "compare-integrators") return cmd_compare(argc, argv);
     if (cmd == "convergence") return cmd_convergence(argc, argv);
     if (cmd == "stable-step") return cmd_stable_step(argc, argv);
+    if (cmd == "work-precision") return cmd_work_precision(argc, argv);
     if (cmd == "validate") return cmd_validate(argc, argv);
     if (cmd == "regression") return cmd_regression(argc, argv);
     std::cerr << "dela: unknown command '" << cmd << "'\n" << kUsage;

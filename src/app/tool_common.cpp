@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include "core/case_runner.hpp"
+#include "core/errors.hpp"
 
 namespace dela::tools {
 
@@ -39,6 +41,22 @@ std::vector<std::string> table_overrides(const std::string& spec) {
   }
   std::vector<std::string> o{"integrator.method=" + method};
   if (!table.empty()) o.push_back("integrator.table=" + table);
+  return o;
+}
+
+std::vector<std::string> spec_overrides(const std::string& spec) {
+  std::vector<std::string> parts;
+  std::stringstream ss(spec);
+  for (std::string p; std::getline(ss, p, '@');) parts.push_back(p);
+  if (parts.empty() || parts.front().empty())
+    throw InputError("command line", "--tables", "empty table spec in '" + spec + "'");
+  std::vector<std::string> o = table_overrides(parts.front());
+  for (std::size_t i = 1; i < parts.size(); ++i) {
+    if (parts[i].find('=') == std::string::npos)
+      throw InputError("command line", "--tables",
+                       "'" + parts[i] + "' in '" + spec + "' is not an integrator option key=value");
+    o.push_back("integrator." + parts[i]);
+  }
   return o;
 }
 

@@ -21,6 +21,9 @@ std::vector<std::string> concat(std::vector<std::string> a, const std::vector<st
 // "METHOD:TABLE", "TABLE" (method inferred: DIRK tables -> dirk, else erk) or "cvode-bdf" /
 // "cvode-adams" -> the integrator overrides selecting it.
 std::vector<std::string> table_overrides(const std::string& spec);
+// The same for "SPEC@key=value@..." followed by "integrator.key=value" for each option
+// (e.g. "multistage:SEBER_BENDIKSEN_4STAGE@freeze_after_stage=0"); InputError on --tables.
+std::vector<std::string> spec_overrides(const std::string& spec);
 // Order of the table a run used, from Integrator::describe() ("... ARKODE_SDIRK_5_3_4 ..."):
 // the longest registered table name it contains; nullopt if none.
 std::optional<int> table_order(const std::string& integrator_description);

@@ -11,6 +11,7 @@
 
 #include "core/case_runner.hpp"
 #include "core/errors.hpp"
+#include "core/output.hpp"
 #include "core/plot.hpp"
 #include "tool_common.hpp"
 #include "tools.hpp"
@@ -20,6 +21,8 @@ namespace dela::tools {
 namespace {
 
 constexpr const char* kRefFile = "reference_state.txt";
+constexpr const char* kRefHistoryFile = "reference_history.csv";
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Stiffness {
   bool stiff = false;
@@ -56,6 +59,7 @@ std::string fingerprint(const std::string& text) {
 struct Reference {
   std::vector<double> state;
   Summary summary;
+  Table history;
   std::string integrator;
   long steps = 0, rhs_evals = 0;
   double wall_s = 0;
@@ -69,6 +73,7 @@ void save_reference(const std::filesystem::path& file, const std::string& key, c
   for (const auto& [k, v] : r.summary) os << "# summary " << k << " " << v << "\n";
   for (double v : r.state) os << v << "\n";
   write_file_atomic(file, os.str());
+  write_file_atomic(file.parent_path() / kRefHistoryFile, r.history.csv());
 }
 
 Reference load_reference(const std::filesystem::path& file, const std::string& key, std::size_t n) {
@@ -104,14 +109,30 @@ Reference load_reference(const std::filesystem::path& file, const std::string& k
     throw InputError(file.string(), "--reuse-reference",
                      "cached state has " + std::to_string(r.state.size()) + " values, the case " +
                          std::to_string(n));
+  if (const auto h = file.parent_path() / kRefHistoryFile; std::filesystem::exists(h))
+    r.history = read_table_csv(h);
   return r;
+}
+
+// max_k |q_k - r_k| / max_k |r_k| over the output grid; NaN if the grids differ.
+double history_error(const Table& run, const Table& ref, const std::string& column) {
+  if (run.rows.size() != ref.rows.size() || run.columns != ref.columns) return kNaN;
+  const std::size_t j = ref.find(column);
+  double num = 0, den = 0;
+  for (std::size_t k = 0; k < ref.rows.size(); ++k) {
+    const double t = ref.rows[k][0];
+    if (std::abs(run.rows[k][0] - t) > 1e-9 * std::max(1.0, std::abs(t))) return kNaN;
+    num = std::max(num, std::abs(run.rows[k][j] - ref.rows[k][j]));
+    den = std::max(den, std::abs(ref.rows[k][j]));
+  }
+  return den > 0 ? num / den : num;
 }
 
 double rel_diff(double a, double ref) {
   return ref != 0 ? std::abs(a - ref) / std::abs(ref) : std::abs(a - ref);
 }
 
-std::string x_label(const CompareSpec& spec) { return spec.dts.empty() ? "rtol" : "dt"; }
+std::string x_label(const CompareSpec& spec) { return spec.rtols.empty() ? "dt" : "rtol"; }
 
 void write_csv(const CompareSpec& spec, const CompareResult& res, double total_s) {
   std::ostringstream csv;
@@ -129,19 +150,22 @@ void write_csv(const CompareSpec& spec, const CompareResult& res, double total_s
   csv << "# study wall time so far: " << fmt(total_s, 4) << " s\n"
       << "table,step_or_tol,error,rhs_evals,steps,wall_s,status";
   for (const auto& q : res.quantities) csv << ",err_" << q;
+  for (const auto& q : spec.histories) csv << ",err_hist_" << q;
   csv << "\n" << std::setprecision(10);
   for (const auto& r : res.rows) {
     if (r.skipped) continue;
     csv << r.table << "," << r.step_or_tol << "," << r.error << "," << r.rhs_evals << ","
         << r.steps << "," << r.wall_s << "," << (r.failed ? "failed" : "ok");
     for (double e : r.quantity_errors) csv << "," << e;
+    for (double e : r.history_errors) csv << "," << e;
     csv << "\n";
   }
   write_file_atomic(spec.output_dir / "work_precision.csv", csv.str());
 }
 
 // Two views: cost in right-hand-side evaluations (machine-independent, but blind to the
-// Newton/linear-solver cost of implicit methods) and in integrator wall time.
+// Newton/linear-solver cost of implicit methods) and in integrator wall time. The error shown
+// is that of the first history column compared, else of the final state.
 void write_plots(const CompareSpec& spec, const CompareResult& res) {
   for (const bool wall : {false, true}) {
     PlotSpec p;
@@ -150,13 +174,17 @@ void write_plots(const CompareSpec& spec, const CompareResult& res) {
       if (ref.rfind(prefix, 0) == 0) ref = ref.substr(std::strlen(prefix));
     p.title = "work-precision: " + spec.case_file.filename().string() + "\nreference: " + ref;
     p.xlabel = wall ? "integrator wall time [s]" : "right-hand-side evaluations";
-    p.ylabel = "relative error of the final state against the reference";
+    p.ylabel = spec.histories.empty()
+                   ? "relative error of the final state against the reference"
+                   : "max error of " + res.histories.front() + " / max |reference|";
     p.logx = p.logy = true;
     for (const auto& t : spec.tables) {
       PlotSeries s{t, {}, {}, "o-"};
-      for (const auto& r : res.rows)
-        if (r.table == t && !r.skipped && r.error > 0)
-          s.x.push_back(wall ? r.wall_s : static_cast<double>(r.rhs_evals)), s.y.push_back(r.error);
+      for (const auto& r : res.rows) {
+        const double e = spec.histories.empty() ? r.error : r.history_errors.front();
+        if (r.table == t && !r.skipped && e > 0)
+          s.x.push_back(wall ? r.wall_s : static_cast<double>(r.rhs_evals)), s.y.push_back(e);
+      }
       p.series.push_back(s);
     }
     plot_png(spec.output_dir / (wall ? "work_precision_wall.png" : "work_precision.png"), p);
@@ -175,8 +203,15 @@ struct Job {
 
 void check_spec(const CompareSpec& spec) {
   if (spec.tables.empty()) throw InputError("command line", "--tables", "give at least one table");
-  if (spec.dts.empty() == spec.rtols.empty())
+  if (!spec.table_dts.empty()) {
+    if (spec.table_dts.size() != spec.tables.size() || !spec.dts.empty() || !spec.rtols.empty())
+      throw std::logic_error("compare_integrators: table_dts needs one list per table, no dts/rtols");
+    for (const auto& l : spec.table_dts)
+      for (double x : l)
+        if (!(x > 0)) throw std::logic_error("compare_integrators: table_dts must be positive");
+  } else if (spec.dts.empty() == spec.rtols.empty()) {
     throw InputError("command line", "--dt/--rtol", "give exactly one of --dt LIST or --rtol LIST");
+  }
   for (double x : spec.dts.empty() ? spec.rtols : spec.dts)
     if (!(x > 0))
       throw InputError("command line", spec.dts.empty() ? "--rtol" : "--dt",
@@ -194,10 +229,14 @@ std::vector<Job> make_jobs(const CompareSpec& spec) {
   // Checkpoints would restart the integrator, so there are none.
   const std::vector<std::string> base = concat({"run.checkpoint_dt=0"}, spec.overrides);
   std::vector<Job> jobs;
-  for (const auto& t : spec.tables)
-    for (double x : spec.dts.empty() ? spec.rtols : spec.dts) {
-      std::vector<std::string> o = concat(base, table_overrides(t));
-      if (spec.dts.empty()) {
+  for (std::size_t i = 0; i < spec.tables.size(); ++i) {
+    const std::string& t = spec.tables[i];
+    const std::vector<double>& xs = !spec.table_dts.empty() ? spec.table_dts[i]
+                                    : spec.dts.empty()       ? spec.rtols
+                                                             : spec.dts;
+    for (double x : xs) {
+      std::vector<std::string> o = concat(base, spec_overrides(t));
+      if (!spec.rtols.empty()) {
         o.push_back("integrator.dt=0");
         o.push_back("integrator.rtol=" + fmt(x, 17));
         o.push_back("integrator.atol=" + fmt(x * spec.atol_ratio, 17));
@@ -206,6 +245,7 @@ std::vector<Job> make_jobs(const CompareSpec& spec) {
       }
       jobs.push_back({t, x, o});
     }
+  }
   // Every run's input is checked before anything runs or is written.
   for (const auto& j : jobs) {
     const Config c = load_study_case(spec.case_file, j.overrides);
@@ -248,7 +288,7 @@ std::vector<std::string> reference_overrides(const CompareSpec& spec, const std:
                         (spec.rtols.empty() ? "1e-10 for a dt study"
                                             : "= tightest requested / 100");
   } else {
-    res.reference_why = "given by --reference";
+    res.reference_why = spec.reference_why.empty() ? "given by --reference" : spec.reference_why;
   }
   return ref_over;
 }
@@ -276,7 +316,7 @@ Reference obtain_reference(const CompareSpec& spec, const std::vector<std::strin
     log.note("reference run:" + ov + " (" + res.reference_why + ")");
     const CaseResult r = run_case(spec.case_file, ref_all, RunOptions{});
     if (r.failed) throw SolverError("reference run failed: " + r.failure, r.t_reached);
-    ref = {r.final_state, r.summary, r.integrator, r.stats.steps,
+    ref = {r.final_state, r.summary, r.history, r.integrator, r.stats.steps,
            r.stats.rhs_evals + r.stats.rhs_evals_implicit, r.stats.wall_s};
     if (!spec.output_dir.empty()) save_reference(ref_file, key, ref);
   }
@@ -293,7 +333,8 @@ Reference obtain_reference(const CompareSpec& spec, const std::vector<std::strin
 
 // One row: the run's error against the reference and its cost.
 CompareRow run_job(const CompareSpec& spec, const Job& j, const Reference& ref,
-                   const std::vector<std::string>& quantities, std::size_t i, StudyLog& log) {
+                   const std::vector<std::string>& quantities,
+                   const std::vector<std::string>& histories, std::size_t i, StudyLog& log) {
   CompareRow row;
   row.table = j.table;
   row.step_or_tol = j.x;
@@ -306,16 +347,18 @@ CompareRow run_job(const CompareSpec& spec, const Job& j, const Reference& ref,
   log.start(i, what);
   const CaseResult r = run_case(spec.case_file, j.overrides, RunOptions{});
   row.failed = r.failed;
-  row.error = r.failed ? std::numeric_limits<double>::quiet_NaN() : rel_l2(r.final_state, ref.state);
+  row.error = r.failed ? kNaN : rel_l2(r.final_state, ref.state);
   row.rhs_evals = r.stats.rhs_evals + r.stats.rhs_evals_implicit;
   row.steps = r.stats.steps;
   row.wall_s = r.stats.wall_s;
   for (const auto& q : quantities) {
     const auto it = r.summary.find(q);
     row.quantity_errors.push_back(r.failed || it == r.summary.end()
-                                      ? std::numeric_limits<double>::quiet_NaN()
+                                      ? kNaN
                                       : rel_diff(it->second, ref.summary.at(q)));
   }
+  for (const auto& q : histories)
+    row.history_errors.push_back(r.failed ? kNaN : history_error(r.history, ref.history, q));
   log.done(i, what + (r.failed ? ": FAILED (" + r.failure + ")"
                                : ": error " + fmt(row.error, 3) + ", " +
                                      std::to_string(row.rhs_evals) + " rhs evaluations, " +
@@ -345,11 +388,22 @@ CompareResult compare_integrators(const CompareSpec& spec) {
       throw InputError("command line", "--quantity", "the reference run has no summary value '" +
                                                          q + "'; it has: " + allowed);
     }
+  for (const auto& q : spec.histories) {
+    std::string allowed;
+    for (const auto& c : ref.history.columns) allowed += (allowed.empty() ? "" : ", ") + c;
+    try {
+      res.histories.push_back(ref.history.columns.at(ref.history.find(q)));
+    } catch (const std::out_of_range&) {
+      throw InputError("command line", "--history",
+                       "the reference history has no column starting with '" + q + "'; it has: " +
+                           (allowed.empty() ? "none (recompute the reference)" : allowed));
+    }
+  }
 
   // Timings are measured one run at a time so that wall_s is comparable between rows; the CSV
   // is rewritten after every run, so an interrupted study keeps what it has.
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    res.rows.push_back(run_job(spec, jobs[i], ref, res.quantities, i, log));
+    res.rows.push_back(run_job(spec, jobs[i], ref, res.quantities, spec.histories, i, log));
     if (!spec.output_dir.empty() && !res.rows.back().skipped) write_csv(spec, res, log.elapsed_s());
   }
   if (!spec.output_dir.empty()) {

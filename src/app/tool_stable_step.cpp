@@ -23,23 +23,6 @@ double norm2(const std::vector<double>& y) {
   return std::sqrt(s);
 }
 
-// "SPEC@key=value@..." -> the method/table overrides and "integrator.key=value" for each option.
-std::vector<std::string> spec_overrides(const std::string& spec) {
-  std::vector<std::string> parts;
-  std::stringstream ss(spec);
-  for (std::string p; std::getline(ss, p, '@');) parts.push_back(p);
-  if (parts.empty() || parts.front().empty())
-    throw InputError("command line", "--tables", "empty table spec in '" + spec + "'");
-  std::vector<std::string> o = table_overrides(parts.front());
-  for (std::size_t i = 1; i < parts.size(); ++i) {
-    if (parts[i].find('=') == std::string::npos)
-      throw InputError("command line", "--tables",
-                       "'" + parts[i] + "' in '" + spec + "' is not an integrator option key=value");
-    o.push_back("integrator." + parts[i]);
-  }
-  return o;
-}
-
 void check_spec(const StableStepSpec& s) {
   if (s.tables.empty()) throw InputError("command line", "--tables", "give at least one table");
   if (s.steps < 1) throw InputError("command line", "--steps", "must be a positive integer");

@@ -25,16 +25,22 @@ namespace dela::tools {
 // (reference_state.txt) and reused with `reuse_reference` if its configuration is unchanged.
 // Each row of work_precision.csv is written when its run ends; runs that would start after
 // `max_wall_s` are skipped and listed.
+// A history column q (`histories`, a prefix of its name in history.csv, e.g. "CL") is compared
+// over the whole output grid: err_hist_q = max_k |q(t_k) - q_ref(t_k)| / max_k |q_ref(t_k)|.
 struct CompareSpec {
   std::filesystem::path case_file;
   // "TABLE" (method inferred: ARKODE ERK/dela tables -> erk, DIRK -> dirk) or
-  // "METHOD:TABLE" (e.g. multistage:SEBER_BENDIKSEN_4STAGE) or "cvode-bdf", "cvode-adams".
+  // "METHOD:TABLE" (e.g. multistage:SEBER_BENDIKSEN_4STAGE) or "cvode-bdf", "cvode-adams",
+  // optionally followed by integrator options "@key=value" (as for stable-step).
   std::vector<std::string> tables;
   std::vector<double> dts;    // fixed steps (exclusive with rtols)
   std::vector<double> rtols;  // adaptive tolerances (atol = rtol * atol_ratio)
+  std::vector<std::vector<double>> table_dts;  // fixed steps per table (instead of dts/rtols)
+  std::vector<std::string> histories;          // history columns compared (see above)
   double atol_ratio = 1e-3;
   std::vector<std::string> overrides;   // applied to every run
   std::vector<std::string> reference;   // overrides of the reference run (empty: chosen)
+  std::string reference_why;            // with `reference`: how it was chosen (for the CSV)
   std::vector<std::string> quantities;  // summary keys compared (empty: the model's results)
   bool reuse_reference = false;
   double max_wall_s = 0;                // 0: no budget
@@ -48,10 +54,12 @@ struct CompareRow {
   long rhs_evals = 0, steps = 0;
   bool failed = false, skipped = false;
   std::vector<double> quantity_errors;  // one per CompareResult::quantities
+  std::vector<double> history_errors;   // one per CompareSpec::histories
 };
 struct CompareResult {
   std::vector<CompareRow> rows;
   std::vector<std::string> quantities;
+  std::vector<std::string> histories;  // the history columns matched (full names)
   std::string reference;      // integrator of the reference run
   std::string reference_why;  // how it was chosen
   long reference_rhs_evals = 0, reference_steps = 0;
@@ -152,6 +160,53 @@ struct StableStepResult {
   std::string hint_how;
 };
 StableStepResult stable_step(const StableStepSpec& spec);
+
+// --- dela work-precision --------------------------------------------------------------------
+// A work-precision study from each table's own stable step downward. stable_step() finds h_s
+// for every table (`stable_steps` fixed steps from t0, bisection to `stable_rel_tol`); each table
+// then runs at the largest steps <= h_s that land on the case's output grid,
+//   h_k = output_dt / (n_0 refine^k),  n_0 = max(1, ceil(output_dt / h_s)),  k = 0..levels-1,
+// so that every method (the native multistage scheme included) samples the history at the same
+// times, and compare_integrators() measures each run against one tight reference. The error e
+// used below is that of the first history column compared, else of the final state. Per table:
+//   observed order p = log(e_{k-1}/e_k) / log(h_{k-1}/h_k) of the two finest rows with
+//     e > kWorkPrecisionFloor (round-off of the reference);
+//   cost at a target accuracy E: rhs evaluations and wall time interpolated log-linearly
+//     between the two rows whose errors bracket E; if already the row at h_0 is below E the
+//     cost is that row's and the entry is marked "stability-limited" (a larger step would be
+//     accurate enough but is not stable); NaN if no row reaches E.
+// The cheapest table per target (in rhs evaluations, and separately in wall time) is marked.
+// Reference (unless --reference): Verner 8(5)6 at the fixed step h_ref = (the finest step of
+// the study) / kReferenceRefine, which divides output_dt, so that the reference lands on the
+// output grid too (an adaptive reference interpolates its history between steps: on the
+// verification problem that alone is a 1e-8 error) and its error, ~ (1/4)^6 of an order-6 run
+// at the finest step, is far below every row's.
+inline constexpr double kWorkPrecisionFloor = 1e-10;
+inline constexpr double kReferenceRefine = 4;
+struct WorkPrecisionSpec {
+  CompareSpec compare;  // case, tables, histories, quantities, overrides, reference, output
+  int levels = 4;
+  double refine = 2;
+  long stable_steps = 200;
+  double stable_rel_tol = 1e-2;
+  std::vector<double> targets = {1e-2, 1e-3, 1e-4};
+};
+struct WorkPrecisionTarget {
+  double evals = 0, wall_s = 0;  // NaN: not reached
+  bool stability_limited = false, cheapest_evals = false, cheapest_wall = false;
+};
+struct WorkPrecisionRow {
+  std::string table;
+  double stable_dt = 0, order = 0;  // order NaN: fewer than two rows above the floor
+  std::vector<WorkPrecisionTarget> targets;  // one per spec.targets
+};
+struct WorkPrecisionResult {
+  CompareResult compare;
+  std::vector<StableStepRow> stable;
+  std::vector<WorkPrecisionRow> rows;
+  std::string error_name;  // what e is
+};
+WorkPrecisionResult work_precision(const WorkPrecisionSpec& spec);
 
 // --- dela validate / dela regression --------------------------------------------------------
 // Returns the number of failed rows (0: all pass). `name` may be "all".

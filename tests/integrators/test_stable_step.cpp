@@ -15,30 +15,17 @@
 #include <fstream>
 
 #include "integrators/butcher_tables.hpp"
+#include "stability_function.hpp"
 #include "tools.hpp"
 
 namespace dela {
 namespace {
 
 namespace fs = std::filesystem;
-using cplx = std::complex<double>;
 
-// |R| for the eigenvalue i omega - sigma at step h, with the -sigma part frozen after stage F
-// (F = 0: every stage evaluates it).
+// |R| for the eigenvalue i omega - sigma at step h, the -sigma part frozen after stage F.
 double amplification(const butcher::Table& t, int F, double omega, double sigma, double h) {
-  const cplx zc(0.0, omega * h);
-  const double zd = -sigma * h;
-  std::vector<cplx> Y(static_cast<std::size_t>(t.stages)), K(Y.size());
-  cplx R = 1.0;
-  for (int i = 0; i < t.stages; ++i) {
-    cplx y = 1.0;
-    for (int j = 0; j < i; ++j) y += t.a(i, j) * K[static_cast<std::size_t>(j)];
-    Y[static_cast<std::size_t>(i)] = y;
-    const int r = (F == 0 || i < F) ? i : F - 1;
-    K[static_cast<std::size_t>(i)] = zc * y + zd * Y[static_cast<std::size_t>(r)];
-    R += t.b[static_cast<std::size_t>(i)] * K[static_cast<std::size_t>(i)];
-  }
-  return std::abs(R);
+  return std::abs(test::stability_function(t, F, omega, sigma, h));
 }
 
 // The first h > 0 where f(h) > bound, by a scan and bisection (f continuous, f <= bound near 0).
