@@ -54,16 +54,20 @@ double observed_order(const std::vector<const CompareRow*>& rows) {
   return std::log(row_error(*a) / row_error(*b)) / std::log(a->step_or_tol / b->step_or_tol);
 }
 
+// Rows that failed at the start of the sequence (stable over stable_steps steps, not over the
+// case's span) are passed over: the first row that ran is where stability allows.
 WorkPrecisionTarget cost_at(const std::vector<const CompareRow*>& rows, double target) {
   WorkPrecisionTarget t{kNaN, kNaN};
-  if (rows.empty() || !std::isfinite(row_error(*rows.front()))) return t;
-  if (row_error(*rows.front()) <= target) {
-    t.evals = static_cast<double>(rows.front()->rhs_evals);
-    t.wall_s = rows.front()->wall_s;
+  std::size_t first = 0;
+  while (first < rows.size() && !std::isfinite(row_error(*rows[first]))) ++first;
+  if (first == rows.size()) return t;
+  if (row_error(*rows[first]) <= target) {
+    t.evals = static_cast<double>(rows[first]->rhs_evals);
+    t.wall_s = rows[first]->wall_s;
     t.stability_limited = true;
     return t;
   }
-  for (std::size_t k = 1; k < rows.size(); ++k) {
+  for (std::size_t k = first + 1; k < rows.size(); ++k) {
     const double e0 = row_error(*rows[k - 1]), e1 = row_error(*rows[k]);
     if (!(e0 >= target && e1 <= target && e1 > 0)) continue;
     const double w = e0 == e1 ? 1.0 : std::log(e0 / target) / std::log(e0 / e1);

@@ -172,9 +172,10 @@ StableStepResult stable_step(const StableStepSpec& spec);
 //   observed order p = log(e_{k-1}/e_k) / log(h_{k-1}/h_k) of the two finest rows with
 //     e > kWorkPrecisionFloor (round-off of the reference);
 //   cost at a target accuracy E: rhs evaluations and wall time interpolated log-linearly
-//     between the two rows whose errors bracket E; if already the row at h_0 is below E the
-//     cost is that row's and the entry is marked "stability-limited" (a larger step would be
-//     accurate enough but is not stable); NaN if no row reaches E.
+//     between the two rows whose errors bracket E; if already the first row that ran (h_0,
+//     or the next if h_0, stable over stable_steps steps, failed over the case's span) is below
+//     E the cost is that row's and the entry is marked "stability-limited" (a larger step would
+//     be accurate enough but is not stable); NaN if no row reaches E.
 // The cheapest table per target (in rhs evaluations, and separately in wall time) is marked.
 // Reference (unless --reference): Verner 8(5)6 at the fixed step h_ref = (the finest step of
 // the study) / kReferenceRefine, which divides output_dt, so that the reference lands on the

@@ -1,0 +1,20 @@
+#!/bin/sh
+# Reruns one work-precision study of README.md: ./validation/integrator_study/run_study.sh vortex|pitch|panel
+# (from the repository root, after building build/bin/dela). Results in
+# validation/integrator_study/results/<study>/ (CSV + PNG; the reference state is not kept in git).
+set -e
+export OMP_WAIT_POLICY=passive   # the Euler cases run one thread (euler.threads = 1 in the cases)
+D=validation/integrator_study
+T=ARKODE_HEUN_EULER_2_1_2,ARKODE_KNOTH_WOLKE_3_3,ARKODE_BOGACKI_SHAMPINE_4_2_3,ARKODE_ZONNEVELD_5_3_4
+T=$T,CLASSICAL_RK4_4,ARKODE_DORMAND_PRINCE_7_4_5,ARKODE_VERNER_8_5_6
+T=$T,multistage:SEBER_BENDIKSEN_4STAGE,multistage:SEBER_BENDIKSEN_4STAGE@freeze_after_stage=0
+case "$1" in
+  vortex) exec nice -n 10 build/bin/dela work-precision $D/vortex.cfg --tables $T --levels 5 \
+            --stable-steps 200 --targets 1e-3,1e-4,1e-5,1e-6 --output $D/results/vortex ;;
+  pitch)  exec nice -n 10 build/bin/dela work-precision $D/pitch.cfg --tables $T --levels 4 \
+            --stable-steps 300 --history CL --targets 1e-1,1e-2,1e-3,1e-4 --output $D/results/pitch ;;
+  panel)  exec nice -n 10 build/bin/dela work-precision $D/panel.cfg --tables $T --levels 4 \
+            --stable-steps 300 --history probe_uz --quantity E_tot --targets 1e-3,1e-6,1e-8,1e-9 \
+            --output $D/results/panel ;;
+  *) echo "usage: $0 vortex|pitch|panel" >&2; exit 1 ;;
+esac
