@@ -134,6 +134,25 @@ void write_outputs(const WorkPrecisionSpec& spec, const WorkPrecisionResult& res
 WorkPrecisionResult work_precision(const WorkPrecisionSpec& spec) {
   check_spec(spec);
   const CompareSpec& cs = spec.compare;
+  const Config cfg = load_study_case(cs.case_file, cs.overrides);
+  const double out_dt = cfg.real("run.output_dt");
+  if (!(out_dt > 0))
+    throw InputError(cs.case_file.string(), "run.output_dt", "must be > 0 for a work-precision study");
+  // The history columns named exist (time, then the model's diagnostics) before anything runs.
+  if (!cs.histories.empty()) {
+    const auto model = registry().models().at(cfg.text("case.model")).make(cfg);
+    Table columns;
+    columns.columns = concat({model->time_label()}, model->diagnostic_names());
+    for (const auto& q : cs.histories)
+      try {
+        (void)columns.find(q);
+      } catch (const std::out_of_range&) {
+        std::string allowed;
+        for (const auto& c : columns.columns) allowed += (allowed.empty() ? "" : ", ") + c;
+        throw InputError("command line", "--history",
+                         "the case's history has no column starting with '" + q + "'; it has: " + allowed);
+      }
+  }
   // Every table's configuration is checked (by stable_step) before any run.
   StableStepSpec ss;
   ss.case_file = cs.case_file;
@@ -146,10 +165,6 @@ WorkPrecisionResult work_precision(const WorkPrecisionSpec& spec) {
   WorkPrecisionResult res;
   res.stable = stable_step(ss).rows;
 
-  const Config cfg = load_study_case(cs.case_file, cs.overrides);
-  const double out_dt = cfg.real("run.output_dt");
-  if (!(out_dt > 0))
-    throw InputError(cs.case_file.string(), "run.output_dt", "must be > 0 for a work-precision study");
   CompareSpec run = cs;
   std::vector<std::string> unstable;
   run.tables.clear();
