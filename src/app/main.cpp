@@ -5,7 +5,8 @@
 //   dela tables
 //   dela compare-integrators CASE.cfg --tables A,B,... (--dt LIST | --rtol LIST)
 //                            [--reference "k=v;k=v"] [--reuse-reference] [--max-wall S]
-//                            [--quantity q1,q2] [--atol-ratio R] [--output DIR] [--section.key=value ...]
+//                            [--quantity q1,q2] [--history COL,...] [--atol-ratio R] [--output DIR]
+//                            [--section.key=value ...]
 //   dela convergence CASE.cfg --param KEY --values v1,v2,... [--quantity q1,q2]
 //                    [--output DIR] [--section.key=value ...]
 //   dela stable-step CASE.cfg --tables A,B,... [--steps N] [--growth G] [--rel-tol R]
@@ -47,7 +48,7 @@ constexpr const char* kUsage =
     "  dela tables                    Butcher tables with order and stage count\n"
     "  dela compare-integrators CASE.cfg --tables A,B,... (--dt LIST | --rtol LIST)\n"
     "       [--reference \"section.key=v;...\"] [--reuse-reference] [--max-wall SECONDS]\n"
-    "       [--quantity q,...] [--atol-ratio R] [--output DIR] [--section.key=value ...]\n"
+    "       [--quantity q,...] [--history COL,...] [--atol-ratio R] [--output DIR] [--section.key=value ...]\n"
     "  dela convergence CASE.cfg --param section.key --values v1,v2,... [--quantity q,...]\n"
     "       [--output DIR] [--section.key=value ...]\n"
     "  dela stable-step CASE.cfg --tables A,B,...[@key=value] [--steps N] [--growth G]\n"
@@ -208,7 +209,8 @@ int cmd_tables() {
 
 int cmd_compare(int argc, char** argv) {
   const Args a = parse(argc, argv, 2,
-                       {"tables", "dt", "rtol", "reference", "output", "atol-ratio", "quantity", "max-wall"},
+                       {"tables", "dt", "rtol", "reference", "output", "atol-ratio", "quantity", "history",
+                        "max-wall"},
                        {"reuse-reference"});
   tools::CompareSpec s;
   s.case_file = need_case(a, "compare-integrators");
@@ -221,6 +223,7 @@ int cmd_compare(int argc, char** argv) {
   s.max_wall_s = real_flag(a, "max-wall", true).value_or(0.0);
   s.reuse_reference = a.flags.count("reuse-reference") > 0;
   if (a.flags.count("quantity")) s.quantities = split_list(a.flags.at("quantity"));
+  if (a.flags.count("history")) s.histories = split_list(a.flags.at("history"));
   if (a.flags.count("reference")) s.reference = split_list(a.flags.at("reference"), ';');
   s.overrides = a.overrides;
   s.output_dir = a.flags.count("output") ? std::filesystem::path(a.flags.at("output"))
