@@ -207,19 +207,14 @@ int cmd_tables() {
   return 0;
 }
 
-int cmd_compare(int argc, char** argv) {
-  const Args a = parse(argc, argv, 2,
-                       {"tables", "dt", "rtol", "reference", "output", "atol-ratio", "quantity", "history",
-                        "max-wall"},
-                       {"reuse-reference"});
+// The flags compare-integrators and work-precision share: case, tables, reference, budget,
+// compared quantities and history columns, overrides, output folder (default dela_out/STEM+suffix).
+tools::CompareSpec compare_spec(const Args& a, const char* cmd, const std::string& suffix) {
   tools::CompareSpec s;
-  s.case_file = need_case(a, "compare-integrators");
+  s.case_file = need_case(a, cmd);
   if (!std::filesystem::exists(s.case_file))
     throw InputError(s.case_file.string(), "(file)", "cannot open case file (does it exist?)");
   s.tables = split_list(a.flags.count("tables") ? a.flags.at("tables") : "");
-  s.dts = reals_flag(a, "dt");
-  s.rtols = reals_flag(a, "rtol");
-  s.atol_ratio = real_flag(a, "atol-ratio", false).value_or(s.atol_ratio);
   s.max_wall_s = real_flag(a, "max-wall", true).value_or(0.0);
   s.reuse_reference = a.flags.count("reuse-reference") > 0;
   if (a.flags.count("quantity")) s.quantities = split_list(a.flags.at("quantity"));
@@ -227,7 +222,19 @@ int cmd_compare(int argc, char** argv) {
   if (a.flags.count("reference")) s.reference = split_list(a.flags.at("reference"), ';');
   s.overrides = a.overrides;
   s.output_dir = a.flags.count("output") ? std::filesystem::path(a.flags.at("output"))
-                                         : std::filesystem::path("dela_out") / (s.case_file.stem().string() + "_compare");
+                                         : std::filesystem::path("dela_out") / (s.case_file.stem().string() + suffix);
+  return s;
+}
+
+int cmd_compare(int argc, char** argv) {
+  const Args a = parse(argc, argv, 2,
+                       {"tables", "dt", "rtol", "reference", "output", "atol-ratio", "quantity", "history",
+                        "max-wall"},
+                       {"reuse-reference"});
+  tools::CompareSpec s = compare_spec(a, "compare-integrators", "_compare");
+  s.dts = reals_flag(a, "dt");
+  s.rtols = reals_flag(a, "rtol");
+  s.atol_ratio = real_flag(a, "atol-ratio", false).value_or(s.atol_ratio);
   const auto rows = tools::compare_integrators(s).rows;
   std::cout << std::left << std::setw(40) << "table" << std::setw(12) << "dt/rtol" << std::setw(14)
             << "error" << std::setw(12) << "rhs_evals" << std::setw(10) << "steps" << "wall_s\n";
@@ -303,11 +310,8 @@ int cmd_work_precision(int argc, char** argv) {
                         "reference", "max-wall", "output"},
                        {"reuse-reference"});
   tools::WorkPrecisionSpec w;
-  tools::CompareSpec& s = w.compare;
-  s.case_file = need_case(a, "work-precision");
-  if (!std::filesystem::exists(s.case_file))
-    throw InputError(s.case_file.string(), "(file)", "cannot open case file (does it exist?)");
-  s.tables = split_list(a.flags.count("tables") ? a.flags.at("tables") : "");
+  w.compare = compare_spec(a, "work-precision", "_work_precision");
+  const tools::CompareSpec& s = w.compare;
   auto integer = [&](const std::string& name, double max) -> std::optional<long> {
     const auto n = real_flag(a, name, false);
     if (!n) return std::nullopt;
@@ -320,14 +324,6 @@ int cmd_work_precision(int argc, char** argv) {
   w.stable_steps = integer("stable-steps", 1e9).value_or(w.stable_steps);
   w.refine = real_flag(a, "refine", false).value_or(w.refine);
   if (a.flags.count("targets")) w.targets = reals_flag(a, "targets");
-  s.max_wall_s = real_flag(a, "max-wall", true).value_or(0.0);
-  s.reuse_reference = a.flags.count("reuse-reference") > 0;
-  if (a.flags.count("history")) s.histories = split_list(a.flags.at("history"));
-  if (a.flags.count("quantity")) s.quantities = split_list(a.flags.at("quantity"));
-  if (a.flags.count("reference")) s.reference = split_list(a.flags.at("reference"), ';');
-  s.overrides = a.overrides;
-  s.output_dir = a.flags.count("output") ? std::filesystem::path(a.flags.at("output"))
-                                         : std::filesystem::path("dela_out") / (s.case_file.stem().string() + "_work_precision");
   const auto res = tools::work_precision(w);
   std::size_t tw = 8;
   for (const auto& r : res.rows) tw = std::max(tw, r.table.size() + 2);
