@@ -49,11 +49,14 @@ std::unique_ptr<CoupledModel> make_coupled_model(const Config& c) {
   const double p_inf = rho * a * a / cs.fluid.gamma;
   cs.side_pressure = {o.upper_pressure * p_inf, o.lower_pressure * p_inf};
   cs.spring.sweeps = o.spring_sweeps;
+  std::unique_ptr<CoupledModel> m;
   try {
-    return std::make_unique<CoupledModel>(std::move(cs));
+    m = std::make_unique<CoupledModel>(std::move(cs));
   } catch (const std::invalid_argument& e) {
     c.fail("coupled.upper_groups", e.what());
   }
+  if (o.start == "steady") m->relax_to_steady({o.steady_zeta, o.steady_cfl, o.steady_tolerance, o.steady_max_steps});
+  return m;
 }
 
 }  // namespace dela::coupled

@@ -22,6 +22,9 @@ struct CoupledOptions {
   double upper_pressure = 1.0, lower_pressure = 1.0;  // sides without fluid, / p_inf
   double map_tolerance = 1e-6;    // [m]
   int spring_sweeps = 3;
+  std::string start = "freestream";  // freestream | steady
+  double steady_zeta = 1.0, steady_cfl = 0.5, steady_tolerance = 1e-6;
+  int steady_max_steps = 200000;
 
   template <class B>
   static void bind(B& b) {
@@ -40,7 +43,18 @@ struct CoupledOptions {
         .real("map_tolerance", &O::map_tolerance,
               "largest in-plane distance of a wall node from the plate planform [m]", Range::positive())
         .integer("spring_sweeps", &O::spring_sweeps, "Jacobi sweeps of the spring mesh per evaluation",
-                 Range::closed(0, 50));
+                 Range::closed(0, 50))
+        .choice("start", &O::start, {"freestream", "steady"},
+                "state before the initial structural velocity: the freestream with the plate flat, or the "
+                "steady aeroelastic state (fluid steady, structure in static equilibrium under its loads)")
+        .real("steady_zeta", &O::steady_zeta,
+              "start = steady: damping ratio of the first structural mode while relaxing", Range::positive())
+        .real("steady_cfl", &O::steady_cfl, "start = steady: step / min(fluid CFL-1 step, 1/omega_max)",
+              Range::closed(1e-3, 1.0))
+        .real("steady_tolerance", &O::steady_tolerance,
+              "start = steady: relative fluid and structure residuals to reach", Range::closed(1e-14, 1e-1))
+        .integer("steady_max_steps", &O::steady_max_steps, "start = steady: most pseudo-time steps",
+                 Range::closed(1, 100000000));
   }
 };
 

@@ -2,6 +2,7 @@
 #include "coupled/coupled_model.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
 #include <stdexcept>
 
@@ -52,9 +53,10 @@ CoupledModel::CoupledModel(CoupledSetup setup) : setup_(std::move(setup)) {
   work_ = layout_.handle("work");
   F_.setZero(Eigen::Index(setup_.structure->num_free()));
   if (setup_.dynamics.probe_node >= 0) probe_dof_ = setup_.structure->free_index(setup_.dynamics.probe_node, 2);
+  omega_max_ = highest_structural_frequency();
 }
 
-void CoupledModel::mesh_state(std::span<const double> y, std::vector<double>& x, std::vector<double>& v) const {
+void CoupledModel::wall_state(std::span<const double> y, std::vector<double>& x) const {
   const auto ys = structure_range_.view(y);
   const std::size_t n = setup_.structure->num_free();
   const CMap q(ys.data(), Eigen::Index(n)), qd(ys.data() + n, Eigen::Index(n));
@@ -76,6 +78,10 @@ void CoupledModel::mesh_state(std::span<const double> y, std::vector<double>& x,
       vp_[3 * p + k] = sp.v(Eigen::Index(k));
     }
   }
+}
+
+void CoupledModel::mesh_state(std::span<const double> y, std::vector<double>& x, std::vector<double>& v) const {
+  wall_state(y, x);
   springs_->velocities(x, vp_, v);
 }
 
@@ -126,29 +132,42 @@ void CoupledModel::loads_from_pressure(std::span<const double> y, const std::vec
 }
 
 void CoupledModel::rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) {
-  mesh_state(y, x_, v_);  // steps 1 and 2: wall from the structure, mesh velocities
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = cost_ ? Clock::now() : Clock::time_point{};
+  wall_state(y, x_);  // step 1: wall from the structure
+  const auto t1 = cost_ ? Clock::now() : Clock::time_point{};
+  springs_->velocities(x_, vp_, v_);  // step 2: mesh velocities
   motion_->set(&x_, &v_);
   auto md = mesh_.view(ydot);
   const auto& free = springs_->free_nodes();
   for (std::size_t f = 0; f < free.size(); ++f)
     for (std::size_t k = 0; k < 3; ++k) md[3 * f + k] = v_[3 * std::size_t(free[f]) + k];
+  const auto t2 = cost_ ? Clock::now() : Clock::time_point{};
   fluid_->rhs_staged(t, fluid_range_.view(y), fluid_range_.view(ydot), mode);  // step 3
+  const auto t3 = cost_ ? Clock::now() : Clock::time_point{};
   // Step 4 from the state the fluid's own mass solve just recovered at this (t, y): one
   // geometry pass and one mass solve per evaluation, not two.
   node_pressures(fluid_->last_recovered(), p_);
   loads_from_pressure(y, p_, F_);
+  const auto t4 = cost_ ? Clock::now() : Clock::time_point{};
   const auto ys = structure_range_.view(y);
   const std::span<const double> loads(F_.data(), std::size_t(F_.size()));
   dyn_->rhs(t, ys, loads, structure_range_.view(ydot));  // step 5
   work_.view(ydot)[0] = dyn_->load_power(t, ys, loads);  // step 6
+  if (cost_) {
+    const auto t5 = Clock::now();
+    auto sec = [](Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+    cost_->wall += sec(t0, t1), cost_->mesh += sec(t1, t2), cost_->fluid += sec(t2, t3);
+    cost_->loads += sec(t3, t4), cost_->structure += sec(t4, t5), ++cost_->evals;
+  }
 }
 
-void CoupledModel::initial_state(std::span<double> y0) const {
+void CoupledModel::freestream_state(std::span<double> y0, bool with_motion) const {
   std::fill(y0.begin(), y0.end(), 0.0);
   const std::size_t n = setup_.structure->num_free();
   auto ys = structure_range_.view(y0);
   const auto& o = setup_.dynamics;
-  for (std::size_t i = 0; i < n; ++i) {
+  for (std::size_t i = 0; i < n && with_motion; ++i) {
     if (o.q0.size() == Eigen::Index(n)) ys[i] = o.q0(Eigen::Index(i));
     if (o.v0.size() == Eigen::Index(n)) ys[n + i] = o.v0(Eigen::Index(i));
   }
@@ -160,6 +179,18 @@ void CoupledModel::initial_state(std::span<double> y0) const {
   mesh_state(y0, x_, v_);
   motion_->set(&x_, &v_);
   fluid_->initial_state(fluid_range_.view(y0));
+}
+
+// The steady state (if computed) with the case's initial velocity added: the mesh and the
+// fluid are a function of the positions, which the velocity does not change.
+void CoupledModel::initial_state(std::span<double> y0) const {
+  if (y_steady_.empty()) return freestream_state(y0, true);
+  std::copy(y_steady_.begin(), y_steady_.end(), y0.begin());
+  const std::size_t n = setup_.structure->num_free();
+  const auto& v0 = setup_.dynamics.v0;
+  auto ys = structure_range_.view(y0);
+  if (v0.size() == Eigen::Index(n))
+    for (std::size_t i = 0; i < n; ++i) ys[n + i] += v0(Eigen::Index(i));
 }
 
 double CoupledModel::fluid_wall_power(double t, std::span<const double> y) const {
@@ -188,12 +219,6 @@ double CoupledModel::strain_energy(std::span<const double> y) const {
   return dyn_->structure_strain_energy(structure_range_.view(y));
 }
 
-double CoupledModel::stable_step(double t, std::span<const double> y) const {
-  mesh_state(y, x_, v_);
-  motion_->set(&x_, &v_);
-  return fluid_->stable_step(t, fluid_range_.view(y));
-}
-
 std::vector<std::string> CoupledModel::diagnostic_names() const {
   std::vector<std::string> n = {"T [J]", "U [J]", "E_tot [J]", "W_e [J]", "E_tot - W_e [J]"};
   if (probe_dof_ >= 0) n.push_back("probe_uz [m]");
@@ -214,6 +239,20 @@ void CoupledModel::summarize(double t, std::span<const double> y, Summary& s) co
   s["E_tot_minus_W_e"] = d[4];
   s["map_worst_node_distance"] = map_->worst_node_distance();
   s["map_worst_gauss_distance"] = map_->worst_gauss_distance();
+  s["dt_hint_fluid"] = fluid_stable_step(t, y);
+  s["dt_hint_structure"] = structure_stable_step();
+  s["omega_max"] = omega_max_;
+  if (probe_dof_ >= 0) s["probe_uz"] = d[5];
+  if (!steady_history_.empty()) {
+    const auto& last = steady_history_.back();
+    s["steady_steps"] = double(last.step);
+    s["steady_pseudo_time"] = last.t;
+    s["steady_fluid_residual"] = last.fluid_residual;
+    s["steady_structure_residual"] = last.structure_residual;
+    s.declare({"steady_steps"}, SummaryKind::counter);
+    s.declare({"steady_pseudo_time", "steady_fluid_residual", "steady_structure_residual"}, SummaryKind::diagnostic);
+  }
+  s.declare({"dt_hint_fluid", "dt_hint_structure", "omega_max"}, SummaryKind::diagnostic);
   s.declare("map_worst_node_distance", SummaryKind::diagnostic);
   s.declare("map_worst_gauss_distance", SummaryKind::diagnostic);
 }

@@ -31,9 +31,15 @@
 // pressure on the moving fluid wall, sum over wall faces of int p n_out . V dA, to the
 // discretization error of the two surface meshes (tests/coupled).
 //
-// Not yet: steady aeroelastic initial state, modal initial velocities, IMEX split, stable-step
-// hint from the structure, thick-section fairings (offsets are supported by the map and
-// surface_point, but no case uses them yet). See README.md.
+// Time marching (coupled_split.cpp): every explicit table and the native multistage scheme
+// (the fluid's dissipation frozen through FreezeMode); the IMEX split with the structure
+// implicit (Jacobian of f_I for KLU) and fluid + mesh + loads explicit; the stable-step hint
+// min(fluid CFL step, 1/omega_max of the structure).
+// Initial state (steady_state.cpp): the freestream with the structure at rest, or the steady
+// aeroelastic state (relax_to_steady), plus the case's initial structural velocity (a
+// natural mode: plate_fe.initial = mode_velocity).
+// Not yet: thick-section fairings (offsets are supported by the map and surface_point, but no
+// case uses them yet). See README.md.
 #pragma once
 
 #include <memory>
@@ -70,6 +76,12 @@ class CoupledModel : public Model {
   bool has_freezable_part() const override { return fluid_->has_freezable_part(); }
   void rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) override;
   double stable_step(double t, std::span<const double> y) const override;
+  bool has_split() const override;
+  void rhs_explicit(double t, std::span<const double> y, std::span<double> ydot) override;
+  void rhs_implicit(double t, std::span<const double> y, std::span<double> ydot) override;
+  bool has_jacobian(RhsPart part) const override;
+  CsrMatrix jacobian_pattern(RhsPart part) const override;
+  void jacobian(RhsPart part, double t, std::span<const double> y, CsrMatrix& J) override;
   std::string time_label() const override { return "t [s]"; }
   std::vector<std::string> diagnostic_names() const override;
   void diagnostics(double t, std::span<const double> y, std::span<double> out) const override;
@@ -87,18 +99,54 @@ class CoupledModel : public Model {
 
   // Positions and velocities of every fluid node (3 per node) at y (steps 1-2).
   void mesh_state(std::span<const double> y, std::vector<double>& x, std::vector<double>& v) const;
+  // Wall-clock split of rhs_staged, accumulated while set (benchmarks; nullptr: off):
+  // wall = wall positions/velocities from the structure (surface map), mesh = spring sweeps,
+  // fluid = the Euler rhs, loads = wall pressure to follower loads, structure = plate rhs + W_e.
+  struct CostSplit {
+    double wall = 0, mesh = 0, fluid = 0, loads = 0, structure = 0;
+    long evals = 0;
+  };
+  void time_parts(CostSplit* c) { cost_ = c; }
   // Follower loads over the structure's free dofs at (t, y) (step 4).
   void wall_loads(double t, std::span<const double> y, Eigen::VectorXd& F) const;
   // sum over the mapped fluid wall faces of int p n_out . V dA (P1 p and V, exact): the power
   // of the fluid's pressure on the moving wall.
   double fluid_wall_power(double t, std::span<const double> y) const;
+  // Stable-step hints [s]: the fluid's CFL-1 step at y and the structure's 1/omega_max.
+  double fluid_stable_step(double t, std::span<const double> y) const;
+  double structure_stable_step() const;
+  double highest_structural_frequency() const;  // omega_max [rad/s] of the linear structure
+  double lowest_structural_frequency() const;   // omega_1 [rad/s]
+
+  // The steady aeroelastic state (steady_state.cpp): marches the whole coupled system from
+  // the freestream, structure at rest, with the structure relaxed by extra mass-proportional
+  // damping 2 zeta omega_1, until the fluid residual and the structure's static residual
+  // |F - f(q)| / |F| have both fallen below `tolerance` (relative to the first fluid residual,
+  // and to the load). initial_state then starts from it. Throws SolverError if not converged.
+  struct SteadyOptions {
+    double zeta = 1.0, cfl = 0.5, tolerance = 1e-6;
+    long max_steps = 200000;
+  };
+  struct SteadyRecord {
+    long step;
+    double t, fluid_residual, structure_residual;  // both relative
+  };
+  void relax_to_steady(const SteadyOptions& o);
+  const std::vector<SteadyRecord>& steady_history() const { return steady_history_; }
+  // |F - f(q)| / |F| of the structure at y (its static residual under the wall loads).
+  double structure_static_residual(double t, std::span<const double> y) const;
   // T, U of the structure at y.
   double kinetic_energy(std::span<const double> y) const;
   double strain_energy(std::span<const double> y) const;
 
  private:
+  // The freestream on the reference mesh, structure at rest (with_motion: with the case's
+  // q0, v0).
+  void freestream_state(std::span<double> y0, bool with_motion) const;
   // Sets the fluid's external motion to x, v (mesh_state) and returns node pressures.
   void fluid_pressure(double t, std::span<const double> y, std::vector<double>& p) const;
+  // Step 1 only: x with the wall nodes on the structure's surface, their velocities in vp_.
+  void wall_state(std::span<const double> y, std::vector<double>& x) const;
   // Node pressures p of the conservative W per dof.
   void node_pressures(const std::vector<double>& W, std::vector<double>& p) const;
   // Follower loads F of the node pressures p on the structure at y (step 4).
@@ -117,6 +165,12 @@ class CoupledModel : public Model {
   BlockHandle fluid_range_, structure_range_, mesh_, work_;
   mutable std::vector<double> x_, v_, vp_, p_, W_;
   mutable Eigen::VectorXd F_;
+  double omega_max_ = 0.0;
+  std::vector<double> ys_;  // structure state + W_e for the plate's Jacobian
+  CsrMatrix Jp_;
+  std::vector<double> y_steady_;  // empty: start from the freestream
+  std::vector<SteadyRecord> steady_history_;
+  CostSplit* cost_ = nullptr;
 };
 
 }  // namespace dela::coupled

@@ -1,0 +1,116 @@
+// The steady aeroelastic initial state of the coupled system (Seber & Bendiksen 2008,
+// Sec. III.B: "a steady aeroelastic solution first, then an initial velocity in a mode").
+//
+// Choice: pseudo-time on the WHOLE coupled ODE, with the structure relaxed. The system
+//   y' = f(y) - [0; 0; c_r v; 0; 0],   c_r = 2 zeta omega_1   (extra mass-proportional damping)
+// is marched by classical RK4 at dt = cfl * min(fluid CFL step, 1/omega_max) from the
+// freestream with the structure at rest. The fixed points of this system are exactly those of
+// the coupled system with v = 0: the fluid steady on the deformed mesh (dU/dt = 0) and the
+// structure in static equilibrium under the wall loads (f(q) = F(q, fluid)), with the mesh at
+// rest. Marching the one system (not alternating fluid solves and static structure solves)
+// keeps the mesh, the nodal volumes (GCL) and the fluid state consistent with each other at
+// every step, and needs no transplant of the fluid state onto a re-meshed domain. zeta = 1
+// damps the first structural mode critically; the higher modes are barely excited by a
+// smooth steady load.
+//
+// Residuals (both relative, recorded every step):
+//   fluid      r_f = dt_f |dU/dt|_2 / |U|_2  (change per CFL-1 step; U the fluid block) over
+//              its largest recorded value,
+//   structure  r_s = |F - f(q)|_2 / max(|F|_2, |f(q)|_2)  (static residual under the loads).
+// Converged when both are below `tolerance`.
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "coupled/coupled_model.hpp"
+
+namespace dela::coupled {
+
+namespace {
+
+double norm2(std::span<const double> x) {
+  double s = 0;
+  for (double v : x) s += v * v;
+  return std::sqrt(s);
+}
+
+}  // namespace
+
+double CoupledModel::lowest_structural_frequency() const {
+  const auto& s = *setup_.structure;
+  const plate::SpMat& K = s.linear_stiffness();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Kf(K);
+  const bool lumped = s.setup().lumped_mass;
+  auto Mx = [&](const Eigen::VectorXd& x) -> Eigen::VectorXd {
+    return lumped ? Eigen::VectorXd(s.lumped_mass().cwiseProduct(x)) : Eigen::VectorXd(s.mass() * x);
+  };
+  Eigen::VectorXd x = Eigen::VectorXd::Ones(K.rows());
+  double lambda = 0.0;
+  for (int it = 0; it < 200; ++it) {
+    const double next = x.dot(K * x) / x.dot(Mx(x));  // Rayleigh quotient, falling to lambda_1
+    x = Kf.solve(Mx(x));
+    x /= x.norm();
+    if (it > 5 && std::abs(next - lambda) < 1e-10 * next) {
+      lambda = next;
+      break;
+    }
+    lambda = next;
+  }
+  return std::sqrt(lambda);
+}
+
+double CoupledModel::structure_static_residual(double t, std::span<const double> y) const {
+  Eigen::VectorXd F, f;
+  wall_loads(t, y, F);
+  const auto& s = *setup_.structure;
+  const auto ys = structure_range_.view(y);
+  const Eigen::Map<const Eigen::VectorXd> q(ys.data(), Eigen::Index(s.num_free()));
+  s.internal_force(q, f);
+  const double scale = std::max(F.norm(), f.norm());
+  return scale > 0 ? (F - f).norm() / scale : 0.0;
+}
+
+void CoupledModel::relax_to_steady(const SteadyOptions& o) {
+  y_steady_.clear();
+  steady_history_.clear();
+  const std::size_t N = layout_.size(), n = setup_.structure->num_free();
+  std::vector<double> y(N), k1(N), k2(N), k3(N), k4(N), yt(N);
+  freestream_state(y, false);  // from rest: the case's initial motion comes after
+  const double cr = 2.0 * o.zeta * lowest_structural_frequency();
+  const std::size_t v0 = structure_range_.offset + n;
+  auto f = [&](const std::vector<double>& yy, std::vector<double>& k) {
+    rhs(0.0, yy, k);
+    for (std::size_t i = 0; i < n; ++i) k[v0 + i] -= cr * yy[v0 + i];
+  };
+  double rf_max = 0.0, t = 0.0;
+  for (long step = 0; step <= o.max_steps; ++step) {
+    const double dtf = fluid_stable_step(t, y), dt = o.cfl * std::min(dtf, structure_stable_step());
+    f(y, k1);
+    const double rf = dtf * norm2(fluid_range_.view(std::span<const double>(k1))) /
+                      norm2(fluid_range_.view(std::span<const double>(y)));
+    rf_max = std::max(rf_max, rf);
+    const double rs = structure_static_residual(t, y);
+    steady_history_.push_back({step, t, rf_max > 0 ? rf / rf_max : 0.0, rs});
+    if (steady_history_.back().fluid_residual < o.tolerance && rs < o.tolerance) {
+      auto ys = structure_range_.view(std::span<double>(y));
+      std::fill(ys.begin() + std::ptrdiff_t(n), ys.end(), 0.0);  // at rest
+      work_.view(std::span<double>(y))[0] = 0.0;
+      y_steady_ = y;
+      return;
+    }
+    for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k1[i];
+    f(yt, k2);
+    for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k2[i];
+    f(yt, k3);
+    for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + dt * k3[i];
+    f(yt, k4);
+    for (std::size_t i = 0; i < N; ++i) y[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    t += dt;
+  }
+  const auto& last = steady_history_.back();
+  throw SolverError("coupled steady state not converged after " + std::to_string(o.max_steps) +
+                        " steps: fluid residual " + std::to_string(last.fluid_residual) + ", structure residual " +
+                        std::to_string(last.structure_residual) + " (tolerance " + std::to_string(o.tolerance) + ")",
+                    t);
+}
+
+}  // namespace dela::coupled
