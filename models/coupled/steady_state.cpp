@@ -45,11 +45,11 @@ double CoupledModel::lowest_structural_frequency() const {
   };
   Eigen::VectorXd x = Eigen::VectorXd::Ones(K.rows());
   double lambda = 0.0;
-  for (int it = 0; it < 200; ++it) {
+  for (int it = 0; it < 500; ++it) {
     const double next = x.dot(K * x) / x.dot(Mx(x));  // Rayleigh quotient, falling to lambda_1
     x = Kf.solve(Mx(x));
     x /= x.norm();
-    if (it > 5 && std::abs(next - lambda) < 1e-10 * next) {
+    if (it > 5 && std::abs(next - lambda) < 1e-15 * next) {
       lambda = next;
       break;
     }

@@ -2,7 +2,7 @@
 // steady_state.cpp) on a small case: a 1 m x 1 m simply supported aluminium plate (lumped
 // mass) as the floor (zmin) of a fluid box [0,1]^2 x [0,0.5] with far-field conditions
 // elsewhere, a gas at M = 0.5, rho = 1.2 kg/m^3, cavity at p_inf. The plate is thick
-// (h = 0.1 m: omega_max / omega_1 ~ 0.34 (a/h)^2 ~ 34 with rotary inertia) and the sound
+// (h = 0.05 m: omega_max / omega_1 ~ 0.34 (a/h)^2 ~ 140 with rotary inertia) and the sound
 // speed high (3400 m/s), so that the fluid's and the structure's explicit steps are of the
 // same order and every part of the system carries time-step error at the steps tested.
 //  - every scheme on the WHOLE coupled system (IMEX with the structure implicit, the native
@@ -28,76 +28,112 @@ std::string box_case(const std::string& integrator, const std::string& extra = "
   return "[case]\nmodel = coupled\nanalysis = transient\n[run]\nt_end = 1e-3\noutput_dt = 1e-3\n"
          "[integrator]\n" + integrator + "\n"
          "[coupled]\nrho_inf = 1.2\na_inf = 3400\nupper_groups = zmin\n"
-         "[euler]\nmach = 0.5\nthreads = 1\n"
+         "[euler]\nmach = 0.5\nthreads = 1\nkappa2 = 0\n"
          "[euler_mesh]\nbox_n = 4, 4, 2\nbox_lo = 0, 0, 0\nbox_hi = 1, 1, 0.5\n"
          "[euler_boundary]\nzmin = wall\nxmin = farfield\nxmax = farfield\nymin = farfield\nymax = farfield\n"
          "zmax = farfield\n"
-         "[plate_fe]\nstructure = linear\nn_chord = 3\nn_span = 3\nE = 7e10\nnu = 0.3\nrho = 2700\n"
-         "thickness = 0.1\nmass = lumped\nsupports = root, tip: uz, ry, uy; leading, trailing: uz, rx, ux\n"
+         "[plate_fe]\nstructure = linear\nn_chord = 4\nn_span = 4\nE = 7e10\nnu = 0.3\nrho = 2700\n"
+         "thickness = 0.05\nmass = lumped\nsupports = root, tip: uz, ry, uy; leading, trailing: uz, rx, ux\n"
          "probe = centre\ninitial = mode_velocity\ninitial_mode = 1\ninitial_velocity = 1.0\n" + extra;
 }
 
 CaseResult run(const std::string& text, const std::vector<std::string>& overrides = {}) {
-  CaseResult r = run_case_text(text, "coupled_time", overrides, RunOptions{{}, {}, false});
+  RunOptions quiet;
+  quiet.progress = false;
+  CaseResult r = run_case_text(text, "coupled_time", overrides, quiet);
   EXPECT_FALSE(r.failed) << r.failure;
   return r;
 }
 
-// |y - y_ref| / |y_ref| over the whole final state, and the probe deflection error [m].
+// Errors at t_end against the reference, each relative to what it measures: the structure
+// block (q, v) over |y_s,ref|, and the fluid block over its change |U_ref - U(0)| (the fluid
+// stays near the freestream, so |U_ref| would hide its time-step error).
 struct Err {
-  double state, probe;
+  double structure, fluid;
 };
-Err error(const CaseResult& r, const CaseResult& ref) {
+struct Blocks {
+  BlockHandle fluid, structure;
+  std::vector<double> y0;
+};
+const Blocks& blocks() {
+  static const Blocks b = [] {
+    const auto m = coupled::make_coupled_model(load_case(RawConfig::from_text(box_case("method = erk"), "blocks")));
+    Blocks r{m->fluid_range(), m->structure_range(), std::vector<double>(m->size())};
+    m->initial_state(r.y0);
+    return r;
+  }();
+  return b;
+}
+double rel(const CaseResult& r, const CaseResult& ref, BlockHandle h, const std::vector<double>* base) {
   double d = 0, n = 0;
-  for (std::size_t i = 0; i < ref.final_state.size(); ++i) {
+  for (std::size_t i = h.offset; i < h.offset + h.size; ++i) {
     d += std::pow(r.final_state[i] - ref.final_state[i], 2);
-    n += std::pow(ref.final_state[i], 2);
+    n += std::pow(ref.final_state[i] - (base ? (*base)[i] : 0.0), 2);
   }
-  return {std::sqrt(d / n), std::abs(r.summary.at("probe_uz") - ref.summary.at("probe_uz"))};
+  return std::sqrt(d / n);
+}
+Err error(const CaseResult& r, const CaseResult& ref) {
+  const Blocks& b = blocks();
+  return {rel(r, ref, b.structure, nullptr), rel(r, ref, b.fluid, &b.y0)};
 }
 
 const CaseResult& reference() {
   static const CaseResult r =
-      run(box_case("method = erk\ntable = ARKODE_VERNER_8_5_6\ndt = 0\nrtol = 1e-12\natol = 1e-14"));
+      run(box_case("method = erk\ntable = ARKODE_VERNER_8_5_6\ndt = 0\nrtol = 1e-13\natol = 1e-16"));
   return r;
 }
 
-// Observed order of `integrator` (with dt = %g) between dt and dt/2.
-double observed_order(const std::string& integrator, double dt, const char* name) {
+// Observed orders of `integrator` between dt and dt/2 (structure, fluid). The fluid error has
+// a floor near 1e-7 of its change in every scheme (seen from dt = 2e-5 down): the far-field
+// condition switches between in- and outflow on the side faces, where u.n ~ 0 and the
+// perturbation changes its sign (a non-smooth rhs), so fluid orders are asserted only where the
+// error is far above that floor (the frozen dissipation); the structure's are asserted.
+Err observed_order(const std::string& integrator, double dt, const char* name, Err* finest = nullptr) {
   const auto& ref = reference();
   char buf[64];
   std::snprintf(buf, sizeof buf, "\ndt = %.17g", dt);
   const Err e1 = error(run(box_case(integrator + buf)), ref);
   std::snprintf(buf, sizeof buf, "\ndt = %.17g", dt / 2);
   const Err e2 = error(run(box_case(integrator + buf)), ref);
-  const double p = std::log2(e1.probe / e2.probe);
-  std::printf("%-28s dt %.2e: probe error %.3e -> %.3e (order %.2f), state error %.3e -> %.3e (order %.2f)\n",
-              name, dt, e1.probe, e2.probe, p, e1.state, e2.state, std::log2(e1.state / e2.state));
-  EXPECT_LT(e2.probe, 1e-3 * std::abs(ref.summary.at("probe_uz"))) << name;  // same answer
+  const Err p{std::log2(e1.structure / e2.structure), std::log2(e1.fluid / e2.fluid)};
+  std::printf("%-30s dt %.2e: structure error %.3e -> %.3e (order %.2f), fluid error %.3e -> %.3e (order %.2f)\n",
+              name, dt, e1.structure, e2.structure, p.structure, e1.fluid, e2.fluid, p.fluid);
+  EXPECT_LT(e2.structure, 1e-3) << name;  // the same answer (the orders below say how fast)
+  EXPECT_LT(e2.fluid, 1e-3) << name;
+  if (finest) *finest = e2;
   return p;
 }
 
 TEST(CoupledTime, ImexWithTheStructureImplicitConvergesAtItsOrder) {
   // ARK4(3)6L[2]SA: order 4. Fixed steps; the Newton tolerance far below the step error.
-  const double p = observed_order("method = imex\ntable = ARKODE_ARK436L2SA_DIRK_6_3_4\nlinear_solver = klu\n"
-                                  "rtol = 1e-12\natol = 1e-14",
-                                  2e-4, "imex ARK436L2SA");
-  EXPECT_GT(p, 3.5);
-  EXPECT_LT(p, 4.8);
+  const Err p = observed_order("method = imex\ntable = ARKODE_ARK436L2SA_DIRK_6_3_4\nlinear_solver = klu\n"
+                               "rtol = 1e-13\natol = 1e-16",
+                               1e-5, "imex ARK436L2SA");
+  EXPECT_GT(p.structure, 3.5);
 }
 
-TEST(CoupledTime, NativeFourStageWithFrozenDissipationConvergesAtSecondOrder) {
-  // Seber & Bendiksen's 4-stage scheme (alpha = 1/4, 1/3, 1/2, 1) is second order on a
-  // nonlinear system; freezing the dissipation after stage 2 keeps the dissipative part at
-  // the first-order update of stage 2, so the scheme stays (at least) second order.
-  const double p = observed_order("method = multistage\ntable = SEBER_BENDIKSEN_4STAGE\nfreeze_after_stage = 2",
-                                  1e-4, "multistage frozen after 2");
-  EXPECT_GT(p, 1.8);
+// The native 4-stage scheme (Seber & Bendiksen 2008, Sec. II.D), y_k = y_0 + alpha_k dt R(y_{k-1}),
+// alpha = 1/4, 1/3, 1/2, 1: second order on a nonlinear system when every stage evaluates the
+// whole R (freeze_after_stage = 0). With the dissipation D frozen after stage 2, the last stage
+// uses D(y_1), y_1 = y_0 + dt/4 R: y_4 = y_0 + dt (F(y_3) + D(y_1)) has the dt^2 term
+// dt^2 (F'R/2 + D'R/4) instead of dt^2 (F + D)'R/2, so the scheme is FIRST order in its
+// dissipative part (second in the rest); the error is small because D is (a fourth difference).
+TEST(CoupledTime, NativeFourStageIsSecondOrderAndFirstWithFrozenDissipation) {
+  // (On a linear system the scheme is the degree-4 Taylor polynomial: the linear structure,
+  // which dominates its error, converges at 4.)
+  Err e0, e2;
+  const Err p0 = observed_order("method = multistage\ntable = SEBER_BENDIKSEN_4STAGE\nfreeze_after_stage = 0",
+                                7e-6, "multistage, no freezing", &e0);
+  EXPECT_GT(p0.structure, 1.8);
+  const Err p2 = observed_order("method = multistage\ntable = SEBER_BENDIKSEN_4STAGE\nfreeze_after_stage = 2",
+                                7e-6, "multistage, frozen after 2", &e2);
+  EXPECT_NEAR(p2.fluid, 1.0, 0.15);
+  EXPECT_GT(e2.fluid, 100 * e0.fluid);  // the frozen dissipation is what makes the error
 }
 
 TEST(CoupledTime, ExplicitTableOnTheWholeSystemConvergesAtItsOrder) {
-  const double p = observed_order("method = erk\ntable = ARKODE_ZONNEVELD_5_3_4", 1e-4, "erk Zonneveld 4");
-  EXPECT_GT(p, 3.5);
+  const Err p = observed_order("method = erk\ntable = ARKODE_ZONNEVELD_5_3_4", 7e-6, "erk Zonneveld 4");
+  EXPECT_GT(p.structure, 3.5);
 }
 
 // The hint is min(fluid, structure); omega_max is the top of the spectrum (a wrong factor in
@@ -181,10 +217,11 @@ TEST(CoupledTime, SteadyStartIsAFixedPointOfTheCoupledSystem) {
   EXPECT_LT(s.at("steady_structure_residual"), 1e-8);
   EXPECT_GT(s.at("steady_steps"), 10);
   const auto probe = r.history.column(r.history.find("probe_uz"));
-  // Deflected into the fluid by the overpressure, ~0.00406 dp a^4 / D = 6.2e-5 m under a
-  // uniform dp; the flow's own steady pressure changes it by some per cent.
-  EXPECT_GT(probe.front(), 4e-5);
-  EXPECT_LT(probe.front(), 8e-5);
+  // Deflected into the fluid by the overpressure, ~0.00406 dp a^4 / D = 5.0e-4 m under a
+  // uniform dp = 0.01 p_inf = 9.9e4 Pa (D = 8.0e5 N m); the flow's own steady pressure changes
+  // it by some per cent.
+  EXPECT_GT(probe.front(), 4e-4);
+  EXPECT_LT(probe.front(), 6e-4);
   for (double w : probe) EXPECT_NEAR(w, probe.front(), 1e-6 * probe.front());
   EXPECT_LT(std::abs(s.at("E_tot") - r.history.column(r.history.find("E_tot")).front()), 1e-6 * s.at("E_tot"));
 }
