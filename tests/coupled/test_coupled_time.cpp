@@ -79,7 +79,7 @@ Err error(const CaseResult& r, const CaseResult& ref) {
 
 const CaseResult& reference() {
   static const CaseResult r =
-      run(box_case("method = erk\ntable = ARKODE_VERNER_8_5_6\ndt = 0\nrtol = 1e-13\natol = 1e-16"));
+      run(box_case("method = erk\ntable = ARKODE_VERNER_8_5_6\ndt = 0\nrtol = 1e-12\natol = 1e-15"));
   return r;
 }
 
@@ -104,8 +104,9 @@ Err observed_order(const std::string& integrator, double dt, const char* name, E
   return p;
 }
 
-TEST(CoupledTime, ImexWithTheStructureImplicitConvergesAtItsOrder) {
-  // ARK4(3)6L[2]SA: order 4. Fixed steps; the Newton tolerance far below the step error.
+// One test for the three schemes, so that the reference is computed once per process.
+// IMEX, ARK4(3)6L[2]SA: order 4. Fixed steps; the Newton tolerance far below the step error.
+void imex_order() {
   const Err p = observed_order("method = imex\ntable = ARKODE_ARK436L2SA_DIRK_6_3_4\nlinear_solver = klu\n"
                                "rtol = 1e-13\natol = 1e-16",
                                1e-5, "imex ARK436L2SA");
@@ -118,7 +119,7 @@ TEST(CoupledTime, ImexWithTheStructureImplicitConvergesAtItsOrder) {
 // uses D(y_1), y_1 = y_0 + dt/4 R: y_4 = y_0 + dt (F(y_3) + D(y_1)) has the dt^2 term
 // dt^2 (F'R/2 + D'R/4) instead of dt^2 (F + D)'R/2, so the scheme is FIRST order in its
 // dissipative part (second in the rest); the error is small because D is (a fourth difference).
-TEST(CoupledTime, NativeFourStageIsSecondOrderAndFirstWithFrozenDissipation) {
+void native_order() {
   // (On a linear system the scheme is the degree-4 Taylor polynomial: the linear structure,
   // which dominates its error, converges at 4.)
   Err e0, e2;
@@ -131,9 +132,15 @@ TEST(CoupledTime, NativeFourStageIsSecondOrderAndFirstWithFrozenDissipation) {
   EXPECT_GT(e2.fluid, 100 * e0.fluid);  // the frozen dissipation is what makes the error
 }
 
-TEST(CoupledTime, ExplicitTableOnTheWholeSystemConvergesAtItsOrder) {
+void erk_order() {
   const Err p = observed_order("method = erk\ntable = ARKODE_ZONNEVELD_5_3_4", 7e-6, "erk Zonneveld 4");
   EXPECT_GT(p.structure, 3.5);
+}
+
+TEST(CoupledTime, ImexNativeAndExplicitSchemesConvergeAtTheirOrdersOnTheWholeSystem) {
+  imex_order();
+  native_order();
+  erk_order();
 }
 
 // The hint is min(fluid, structure); omega_max is the top of the spectrum (a wrong factor in
