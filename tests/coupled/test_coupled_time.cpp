@@ -45,6 +45,14 @@ CaseResult run(const std::string& text, const std::vector<std::string>& override
   return r;
 }
 
+// The box case's model and its initial state y.
+std::unique_ptr<coupled::CoupledModel> box_model(std::vector<double>& y) {
+  auto m = coupled::make_coupled_model(load_case(RawConfig::from_text(box_case("method = erk"), "box")));
+  y.resize(m->size());
+  m->initial_state(y);
+  return m;
+}
+
 // Errors at t_end against the reference, each relative to what it measures: the structure
 // block (q, v) over |y_s,ref|, and the fluid block over its change |U_ref - U(0)| (the fluid
 // stays near the freestream, so |U_ref| would hide its time-step error).
@@ -57,9 +65,9 @@ struct Blocks {
 };
 const Blocks& blocks() {
   static const Blocks b = [] {
-    const auto m = coupled::make_coupled_model(load_case(RawConfig::from_text(box_case("method = erk"), "blocks")));
-    Blocks r{m->fluid_range(), m->structure_range(), std::vector<double>(m->size())};
-    m->initial_state(r.y0);
+    Blocks r;
+    const auto m = box_model(r.y0);
+    r.fluid = m->fluid_range(), r.structure = m->structure_range();
     return r;
   }();
   return b;
@@ -146,10 +154,8 @@ TEST(CoupledTime, ImexNativeAndExplicitSchemesConvergeAtTheirOrdersOnTheWholeSys
 // The hint is min(fluid, structure); omega_max is the top of the spectrum (a wrong factor in
 // the power iteration or the unit would move it well off the dense eigenvalue).
 TEST(CoupledTime, StableStepHintCombinesFluidAndStructure) {
-  const Config c = load_case(RawConfig::from_text(box_case("method = erk"), "hint"));
-  const auto m = coupled::make_coupled_model(c);
-  std::vector<double> y(m->size());
-  m->initial_state(y);
+  std::vector<double> y;
+  const auto m = box_model(y);
   const auto& s = m->structure().structure();
   const Eigen::MatrixXd K(s.linear_stiffness());
   const Eigen::VectorXd ml = s.lumped_mass();
@@ -168,10 +174,8 @@ TEST(CoupledTime, StableStepHintCombinesFluidAndStructure) {
 // initial = mode_velocity: v0 is the first natural mode (K phi = omega_1^2 M phi), largest
 // translational velocity 1 m/s; the fluid starts at the freestream.
 TEST(CoupledTime, ModalInitialVelocityIsANaturalMode) {
-  const Config c = load_case(RawConfig::from_text(box_case("method = erk"), "mode"));
-  const auto m = coupled::make_coupled_model(c);
-  std::vector<double> y(m->size());
-  m->initial_state(y);
+  std::vector<double> y;
+  const auto m = box_model(y);
   const auto& s = m->structure().structure();
   const std::size_t n = s.num_free();
   const auto ys = m->structure_range().view(std::span<const double>(y));
