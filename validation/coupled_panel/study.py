@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Convergence study of the coupled Euler panel below flutter (issue 14, item 4), one command:
 
-    nice -n 10 /usr/bin/python3 validation/coupled_panel/study.py [--quick] [--out DIR]
+    nice -n 10 /usr/bin/python3 validation/coupled_panel/study.py [--quick] [--out DIR] [--reuse]
+
+(--reuse: take the runs already in DIR/runs instead of running them again.)
 
 The case is input/coupled_panel_euler.cfg (simply supported square panel in the floor of a
 supersonic channel, M = 2, mu = 0.02) at lambda = 300 (a_inf = 25.49 m/s), below piston
@@ -9,13 +11,14 @@ theory's onset (lambda_cr = 512.6): the panel, started with a velocity in its fi
 The quantity is the decay rate sigma [1/s] of the centre deflection, the slope of ln|w| at
 its successive extrema (parabolic interpolation of the history rows) after t0 = 0.2 s. It is
 measured for
-  - the fluid mesh (euler_mesh.h: 4, 6, 8 cells per panel side) on the 4 x 4 plate,
+  - the fluid mesh (euler_mesh.h: 4, 6, 8, 10 cells per panel side) on the 4 x 4 plate,
   - the plate mesh (4 x 4, 8 x 8) on the coarse fluid mesh,
   - the time tolerance (rtol 1e-5, 1e-7) on the coarse meshes,
 and against piston theory (plate_fe_piston, same plate, same lambda, mu, M) on 4 x 4 and 8 x 8.
 Writes study.csv and study.png next to this script (or in --out).
 """
 import csv
+import json
 import math
 import os
 import subprocess
@@ -28,8 +31,12 @@ DELA = os.path.join(ROOT, "build", "bin", "dela")
 T0 = 0.2
 
 
-def run(name, case, overrides, out):
+def run(name, case, overrides, out, reuse):
     d = os.path.join(out, name)
+    if reuse and os.path.exists(os.path.join(d, "run_info.json")):
+        with open(os.path.join(d, "run_info.json")) as f:
+            wall = json.load(f).get("wall_s", float("nan"))
+        return os.path.join(d, "history.csv"), wall
     cmd = [DELA, "run", os.path.join(ROOT, "input", case), "--output", d, "--no-plots"] + overrides
     t = time.time()
     env = dict(os.environ, OMP_WAIT_POLICY="passive")
@@ -90,9 +97,11 @@ def main():
     if not quick:
         runs.append(("euler h=1/8 plate 4x4", "coupled_panel_euler.cfg", common + ["--euler_mesh.h=0.125"], "fluid",
                      4, 8, 1e-5))
+        runs.append(("euler h=1/10 plate 4x4", "coupled_panel_euler.cfg", common + ["--euler_mesh.h=0.1"], "fluid",
+                     4, 10, 1e-5))
     table = []
     for name, case, ov, kind, nplate, ncells, rtol in runs:
-        hist, wall = run(name.replace(" ", "_").replace("/", "_").replace("=", ""), case, ov, work)
+        hist, wall = run(name.replace(" ", "_").replace("/", "_").replace("=", ""), case, ov, work, "--reuse" in sys.argv)
         sigma, npk = decay_rate(hist)
         print(f"{name:36s} sigma = {sigma:.4f} 1/s from {npk} extrema ({wall:.0f} s)", flush=True)
         table.append((name, kind, nplate, ncells, rtol, sigma, npk, wall))
