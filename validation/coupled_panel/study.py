@@ -12,7 +12,7 @@ The quantity is the decay rate sigma [1/s] of the centre deflection, the slope o
 its successive extrema (parabolic interpolation of the history rows) after t0 = 0.2 s. It is
 measured for
   - the fluid mesh (euler_mesh.h: 4, 6, 8, 10 cells per panel side) on the 4 x 4 plate,
-  - the plate mesh (4 x 4, 8 x 8) on the coarse fluid mesh,
+  - the plate mesh (4 x 4, 8 x 8) on the 4- and 8-cell fluid meshes,
   - the time tolerance (rtol 1e-5, 1e-7) on the coarse meshes,
 and against piston theory (plate_fe_piston, same plate, same lambda, mu, M) on 4 x 4 and 8 x 8.
 Writes study.csv and study.png next to this script (or in --out).
@@ -97,6 +97,9 @@ def main():
     if not quick:
         runs.append(("euler h=1/8 plate 4x4", "coupled_panel_euler.cfg", common + ["--euler_mesh.h=0.125"], "fluid",
                      4, 8, 1e-5))
+        runs.append(("euler h=1/8 plate 8x8", "coupled_panel_euler.cfg",
+                     common + ["--euler_mesh.h=0.125", "--plate_fe.n_chord=8", "--plate_fe.n_span=8"], "plate", 8, 8,
+                     1e-5))
         runs.append(("euler h=1/10 plate 4x4", "coupled_panel_euler.cfg", common + ["--euler_mesh.h=0.1"], "fluid",
                      4, 10, 1e-5))
     table = []
@@ -120,7 +123,7 @@ def main():
         if r[1] == "piston":
             ax.axhline(r[5], ls="--" if r[2] == 4 else ":", color="k", label=f"piston theory, plate {r[2]}x{r[2]}")
         if r[1] == "plate":
-            ax.plot([1.0 / r[3]], [r[5]], "s", label="coupled, plate 8x8")
+            ax.plot([1.0 / r[3]], [r[5]], "s", color="tab:green", label="coupled, plate 8x8" if r[3] == 4 else None)
         if r[1] == "time":
             ax.plot([1.0 / r[3]], [r[5]], "x", ms=10, label="coupled, rtol 1e-7")
     ax.set_xlabel("fluid cell size / panel side")
