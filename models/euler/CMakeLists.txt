@@ -3,10 +3,14 @@
 dela_add_module(euler
   SOURCES boundary_conditions.cpp mesh_motion.cpp initial_conditions.cpp euler_model.cpp
           euler_rhs.cpp residual_smoothing.cpp euler_config.cpp euler_output.cpp euler_transient.cpp euler_steady.cpp
-          euler_mesh_study.cpp
+          euler_mesh_study.cpp distributed_mesh.cpp
           register.cpp
-  LIBS dela_fem)
+  LIBS dela_fem dela_parallel)
 target_compile_definitions(dela_euler PRIVATE DELA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 if(OpenMP_CXX_FOUND)
   target_link_libraries(dela_euler PRIVATE OpenMP::OpenMP_CXX)
+endif()
+# Distributed runs (issue 15): the model on a METIS partition with MPI halo exchanges.
+if(DELA_MPI)
+  target_sources(dela_euler PRIVATE distributed_model.cpp)
 endif()

@@ -155,6 +155,7 @@ void EulerModel::mass_solve(const fem::EdgeGeometry& eg, std::span<const double>
         Wn[std::size_t(i * nv + k)] = W[std::size_t(i * nv + k)] + (U[std::size_t(i * nv + k)] - mw[k]) / V[std::size_t(i)];
     }
     std::swap(W, Wn);
+    if (setup_.exchange) setup_.exchange(W, nv);
   }
 }
 
@@ -259,6 +260,7 @@ Forces EulerModel::forces(double t, std::span<const double> y) const {
   for (std::size_t f = 0; f < m.num_faces(); ++f) {
     const auto& bc = group_bc_[std::size_t(m.face_group[f])];
     if (!bc || !bc->is_wall()) continue;
+    if (!setup_.counted_face.empty() && !setup_.counted_face[f]) continue;
     const int* n = m.face(f);
     double pb[3], rp[3] = {0, 0, 0}, pm = 0.0;
     for (int a = 0; a < d; ++a) {

@@ -37,6 +37,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,11 @@ struct EulerSetup {
   double ref_area = 1.0, ref_length = 1.0, alpha = 0.0;
   std::vector<double> moment_center;
   double q_ref = 0.0;                           // dynamic pressure; 0: from w_inf
+  // Distributed runs (distributed_model.hpp) only; empty in a serial run. `exchange` refreshes
+  // the ghost dofs' values (width per dof) after each consistent-mass sweep; `counted_face`
+  // marks the boundary faces whose forces this part adds (each face on exactly one rank).
+  std::function<void(std::span<double> values, int width)> exchange;
+  std::vector<char> counted_face;
 };
 
 // Named, timed phases of rhs.
