@@ -1,9 +1,10 @@
 // Under mpiexec -n 2 and -n 3 (label mpi): the Euler model on a METIS partition
 // (euler/distributed_model.hpp) gives the serial answer. Each rank also builds the serial model
 // on the whole mesh and compares its owned dofs, by global id, with the serial state:
-//   - unsteady: adaptive Dormand-Prince (global error norms) and the fixed-step native 4-stage
+//   - unsteady, on a deforming, partly periodic box with a wall: the fixed-step native 4-stage
 //     scheme with frozen dissipation, lumped and consistent mass (one exchange per Jacobi sweep),
-//     on a deforming, partly periodic box with a wall: 1e-12 relative (sums in another order);
+//     to 1e-12 relative (sums in another order); adaptive Dormand-Prince (global error norms)
+//     within 10x of what the serial run moves under a 1e-15 perturbation of its initial state;
 //   - steady: pseudo-steps of local time stepping (the euler.steady iteration) on the same box;
 //   - the freestream on the deforming mesh stays uniform to round-off (GCL) on the partition;
 //   - a non-physical state on one rank is a RecoverableStateError on every rank, and an adaptive
@@ -13,6 +14,7 @@
 #include <cmath>
 
 #include "../euler/euler_test_util.hpp"
+#include "core/case_runner.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
 #include "core/integrator.hpp"
@@ -66,35 +68,49 @@ double worst_relative(const DistributedEulerModel& d, std::span<const double> yd
   return d.comm().max(worst / scale);
 }
 
-double unsteady_difference(MassKind mass, const std::string& integrator) {
+// The distributed run's worst relative difference from the serial one and, for comparison, what
+// the serial run itself moves by when its initial state is perturbed by 1e-15 relative (all that
+// summing an adaptive method's error norm in another order can do to its step sequence).
+std::pair<double, double> unsteady_difference(MassKind mass, const std::string& integrator) {
   const parallel::Communicator comm;
   DistributedEulerModel dist(deforming_box(mass), comm);
   EulerModel serial(deforming_box(mass));
   std::vector<double> yd(dist.size()), ys(serial.size());
   dist.initial_state(yd);
   serial.initial_state(ys);
-  const double at_start = worst_relative(dist, yd, serial, ys);
-  EXPECT_LE(at_start, 1e-15);
+  EXPECT_LE(worst_relative(dist, yd, serial, ys), 1e-15);
+  std::vector<double> yp = ys;
+  for (std::size_t i = 0; i < yp.size(); ++i) yp[i] *= 1.0 + ((i % 2) ? 1e-15 : -1e-15);
   integrate(dist, yd, integrator, 0.25);
   integrate(serial, ys, integrator, 0.25);
+  integrate(serial, yp, integrator, 0.25);
   const double worst = worst_relative(dist, yd, serial, ys);
+  double scale = 0.0, moved = 0.0;
+  for (double v : ys) scale = std::max(scale, std::abs(v));
+  for (std::size_t i = 0; i < yp.size(); ++i) moved = std::max(moved, std::abs(yp[i] - ys[i]) / scale);
   if (comm.rank() == 0)
-    std::printf("[mpi] %d ranks, %s mass, %s: worst relative difference %.3g\n", comm.size(),
-                mass == MassKind::lumped ? "lumped" : "consistent", integrator.substr(0, integrator.find('\n')).c_str(),
-                worst);
-  return worst;
+    std::printf("[mpi] %d ranks, %s mass, %s: worst relative difference %.3g (serial under 1e-15 perturbation: %.3g)\n",
+                comm.size(), mass == MassKind::lumped ? "lumped" : "consistent",
+                integrator.substr(0, integrator.find('\n')).c_str(), worst, moved);
+  return {worst, moved};
 }
 
 const char* kDopri = "method = erk\ntable = ARKODE_DORMAND_PRINCE_7_4_5\nrtol = 1e-8\natol = 1e-10\n";
 const char* kNative = "method = multistage\ntable = SEBER_BENDIKSEN_4STAGE\ndt = 0.01\n";
 
+// Adaptive steps: the norms are sums over the ranks, so the step sequence differs from the
+// serial one at round-off and the states by what such a difference grows to (~1e-10 at
+// rtol 1e-8); the bound is the serial run's own sensitivity to a 1e-15 perturbation.
 TEST(MpiEuler, UnsteadyAdaptiveRunGivesTheSerialAnswer) {
-  EXPECT_LE(unsteady_difference(MassKind::lumped, kDopri), 1e-12);
+  const auto [worst, moved] = unsteady_difference(MassKind::lumped, kDopri);
+  EXPECT_LE(worst, 10 * moved + 1e-14);
+  EXPECT_LE(worst, 1e-9);
 }
 
-TEST(MpiEuler, UnsteadyNativeSchemeWithConsistentMassGivesTheSerialAnswer) {
-  EXPECT_LE(unsteady_difference(MassKind::consistent, kNative), 1e-12);
-  EXPECT_LE(unsteady_difference(MassKind::lumped, kNative), 1e-12);
+// Fixed steps: no global norm, the states agree to round-off of the sums.
+TEST(MpiEuler, UnsteadyNativeSchemeGivesTheSerialAnswer) {
+  EXPECT_LE(unsteady_difference(MassKind::consistent, kNative).first, 1e-12);
+  EXPECT_LE(unsteady_difference(MassKind::lumped, kNative).first, 1e-12);
 }
 
 // The euler.steady iteration: f scaled by the local time step of each dof (CFL 1 per node),
