@@ -221,7 +221,7 @@ void declare_euler_options(Schema& s) {
   s.retire_section("euler.boundary", "euler_boundary");
 }
 
-std::unique_ptr<EulerModel> make_euler_model(const Config& c) {
+EulerSetup make_euler_setup(const Config& c) {
   const auto o = read_options<EulerOptions>(c);
   const auto bo = read_options<BoundaryOptions>(c);
   EulerSetup s;
@@ -271,6 +271,11 @@ std::unique_ptr<EulerModel> make_euler_model(const Config& c) {
     s.initial = v.field;
     s.exact = v.field;
   }
+  return s;
+}
+
+std::unique_ptr<EulerModel> make_euler_model(const Config& c) {
+  EulerSetup s = make_euler_setup(c);
   try {
     return std::make_unique<EulerModel>(std::move(s));
   } catch (const std::invalid_argument& e) {

@@ -13,6 +13,8 @@ namespace dela::euler {
 void declare_euler_options(Schema& schema);
 // Throws InputError (one line, naming the key) for bad input.
 std::unique_ptr<EulerModel> make_euler_model(const Config& c);
+// The setup make_euler_model builds its model from (the distributed model's input too).
+EulerSetup make_euler_setup(const Config& c);
 // The mesh file the case uses (the generated .msh for a .geo; empty for a box mesh).
 std::filesystem::path euler_mesh_file(const Config& c);
 

@@ -23,6 +23,7 @@ void check_euler_model(const Config& c) {
 
 void run_euler_transient(AnalysisContext& ctx) {
   auto model = ctx.make_model();
+  if (model->distribution()) return run_distributed_transient(ctx, *model);
   EulerModel& e = as_euler(*model);
   const TransientResult r = ctx.transient(e);
   ctx.result.summary["steps"] = double(r.stats.steps);

@@ -6,6 +6,10 @@
 #include "euler/euler_analyses.hpp"
 #include "euler/euler_config.hpp"
 #include "euler/euler_mesh_study.hpp"
+#ifdef DELA_MPI
+#include "euler/distributed_config.hpp"
+#include "parallel/world.hpp"
+#endif
 
 namespace dela {
 
@@ -15,7 +19,12 @@ void register_module_euler(Registry& r) {
                "Galerkin P1 finite-element Euler fluid on a moving triangle/tetrahedron mesh with "
                "Jameson-Mavriplis dissipation (Seber & Bendiksen 2008, Sec. II.B); state: mass-"
                "weighted unknowns and GCL-integrated nodal volumes",
-               declare_euler_options, [](const Config& c) -> std::unique_ptr<Model> { return make_euler_model(c); }});
+               declare_euler_options, [](const Config& c) -> std::unique_ptr<Model> {
+#ifdef DELA_MPI
+                 if (const auto* world = parallel::launched_world()) return make_distributed_euler_model(c, *world);
+#endif
+                 return make_euler_model(c);
+               }});
   r.add_analysis({"euler.transient",
                   "time-accurate run (any integrator, restart): history.csv with totals and CL, CD, CM; "
                   "flow.vtu and wall_cp.csv of the final (or last good) state",

@@ -18,6 +18,7 @@ add_custom_target(dela_git_revision
 
 add_library(dela_runner STATIC
   case_runner.cpp
+  distributed_run.cpp
   tool_common.cpp
   tool_compare.cpp
   tool_convergence.cpp
@@ -28,7 +29,7 @@ add_library(dela_runner STATIC
 target_include_directories(dela_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(dela_runner dela_git_revision)
-target_link_libraries(dela_runner PUBLIC dela_core ${_module_libs} PRIVATE dela_warnings)
+target_link_libraries(dela_runner PUBLIC dela_core dela_parallel ${_module_libs} PRIVATE dela_warnings)
 target_compile_definitions(dela_runner PUBLIC DELA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_definitions(dela_runner PRIVATE
   DELA_CXX_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"

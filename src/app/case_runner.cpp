@@ -11,6 +11,7 @@
 #include "core/interrupt.hpp"
 #include "git_revision.hpp"
 #include "core/plot.hpp"
+#include "distributed_run.hpp"
 
 namespace dela {
 
@@ -156,6 +157,7 @@ CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
                    const RunOptions& options) {
   const auto wall0 = Clock::now();
   const std::string started = utc_now();
+  (void)output_rank();  // an MPI launch starts MPI here: rank 0 alone prints from now on
   raw.apply_overrides(overrides);
   const Config cfg = load_case(raw);
   const AnalysisInfo& analysis = find_analysis(raw);
@@ -164,10 +166,13 @@ CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
   CaseResult result;
   const OutputDir none;
   AnalysisContext ctx{cfg, registry(), none, options, result, {}, {}};
-  const std::vector<std::string> problems = check_case(cfg, analysis, options, ctx);
+  std::vector<std::string> problems = check_case(cfg, analysis, options, ctx);
+  for (auto& p : distributed_run_problems(cfg, analysis, options, ctx.prebuilt_model.get())) problems.push_back(p);
   if (!problems.empty()) throw InputError(problems);
-  // Last, as it may create the (empty) output folder.
-  if (!options.output_dir.empty()) check_output_dir(options.output_dir);
+  // Last, as it may create the (empty) output folder; an MPI launch writes from rank 0 only.
+  on_all_ranks([&] {
+    if (output_rank() && !options.output_dir.empty()) check_output_dir(options.output_dir);
+  });
   RunOptions run_options = options;
   if (options.resume && !options.output_dir.empty()) {
     if (std::optional<CaseResult> done = finished_run(options.output_dir, cfg)) return *done;
@@ -184,7 +189,7 @@ CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
 
   // Results are staged and moved into the output folder at the end (OutputDir): a check that
   // fails inside the analysis (InputError) leaves the folder as it was.
-  const OutputDir out(options.output_dir);
+  const OutputDir out(output_rank() ? options.output_dir : std::filesystem::path{});
   AnalysisContext run_ctx{cfg, registry(), out, run_options, result, ctx.subcase,
                           std::move(ctx.prebuilt_model)};
   result.output_dir = options.output_dir;

@@ -1,0 +1,26 @@
+// What `mpirun -np N dela run CASE.cfg` changes in a run (issue 15; MPI builds only, a serial
+// process sees none of it): rank 0 alone writes the output folder, every check that can fail
+// on one rank is agreed by all, and what a distributed run cannot do yet is refused up front
+// with one line: a model without a distributed form, an analysis other than transient /
+// euler.transient, checkpoints and restarts (per-rank checkpoint files are not written yet).
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/model.hpp"
+#include "core/registry.hpp"
+
+namespace dela {
+
+// True in a serial process and on rank 0 of an MPI launch.
+bool output_rank();
+// One line per thing a distributed run refuses; empty in a serial process.
+std::vector<std::string> distributed_run_problems(const Config& cfg, const AnalysisInfo& analysis,
+                                                  const RunOptions& options, const Model* model);
+// Runs f; in an MPI launch every rank then throws if f threw on any (parallel/collective.hpp).
+void on_all_ranks(const std::function<void()>& f);
+
+}  // namespace dela
