@@ -205,6 +205,36 @@ void DistributedEulerModel::summarize(double t, std::span<const double> y, Summa
   }
 }
 
+std::vector<double> DistributedEulerModel::gather_on_rank0(std::span<const double> y) const {
+  const int nv = nvar(), w = nv + 1, n = part_.plan.n_owned;
+  std::vector<std::int64_t> ids(part_.plan.global.begin(), part_.plan.global.begin() + n);
+  std::vector<double> vals(std::size_t(n * w));
+  const auto U = fluid_.view(y), V = volume_.view(y);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < nv; ++k) vals[std::size_t(i * w + k)] = U[std::size_t(i * nv + k)];
+    vals[std::size_t(i * w + nv)] = V[std::size_t(i)];
+  }
+  const int root = 0, me = comm_.rank(), ranks = comm_.size();
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks)), vcounts, voffsets;
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, root, comm_.comm());
+  for (int r = 1; r < ranks; ++r) offsets[std::size_t(r)] = offsets[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
+  for (int r = 0; r < ranks; ++r) vcounts.push_back(counts[std::size_t(r)] * w), voffsets.push_back(offsets[std::size_t(r)] * w);
+  std::vector<std::int64_t> all_ids(me == root ? std::size_t(global_dofs_) : 0);
+  std::vector<double> all_vals(me == root ? std::size_t(global_dofs_ * w) : 0);
+  MPI_Gatherv(ids.data(), n, MPI_INT64_T, all_ids.data(), counts.data(), offsets.data(), MPI_INT64_T, root, comm_.comm());
+  MPI_Gatherv(vals.data(), n * w, MPI_DOUBLE, all_vals.data(), vcounts.data(), voffsets.data(), MPI_DOUBLE, root,
+              comm_.comm());
+  if (me != root) return {};
+  const auto G = std::size_t(global_dofs_);
+  std::vector<double> yg(G * std::size_t(w));
+  for (std::size_t q = 0; q < G; ++q) {
+    const auto g = std::size_t(all_ids[q]);
+    for (int k = 0; k < nv; ++k) yg[g * std::size_t(nv) + std::size_t(k)] = all_vals[q * std::size_t(w) + std::size_t(k)];
+    yg[G * std::size_t(nv) + g] = all_vals[q * std::size_t(w) + std::size_t(nv)];
+  }
+  return yg;
+}
+
 long DistributedEulerModel::halo_bytes_per_rhs() const {
   long b = parallel::Communicator::exchange_bytes(part_.plan, nvar() + 1);
   if (local_->setup().mass == MassKind::consistent)

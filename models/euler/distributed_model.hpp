@@ -64,6 +64,9 @@ class DistributedEulerModel final : public Model {
   // Local time step of every owned dof (CFL 1).
   void local_time_steps(double t, std::span<const double> y, std::vector<double>& dt) const;
   Forces forces(double t, std::span<const double> y) const;
+  // On rank 0: the whole state in the serial model's layout (global dof order), gathered from
+  // the ranks' owned values; empty on the other ranks. For output, not for the time loop.
+  std::vector<double> gather_on_rank0(std::span<const double> y) const;
   // Bytes this rank sends per rhs evaluation (state exchange, plus the consistent-mass sweeps).
   long halo_bytes_per_rhs() const;
 

@@ -1,29 +1,51 @@
 // euler.transient of a distributed model (issue 15; euler_transient.cpp dispatches here): the
 // transient driver (history.csv of the global totals and forces, rank 0 writing), the summary
-// of the final state, the history plot. Not yet: flow.vtu, wall_cp.csv and the cp cuts, which
-// need the state gathered on rank 0 (README, issue 15).
+// of the final state, and the flow files of the serial run: the final state is gathered on
+// rank 0, which builds the serial model of the same case for them (flow.vtu, wall_cp.csv, the
+// cp cuts), so they are the serial writers' files, one VTU and no pieces.
 #include "core/errors.hpp"
 #include "core/plot.hpp"
 #include "core/transient.hpp"
 #include "euler/euler_analyses.hpp"
+#include "euler/euler_config.hpp"
+#include "euler/euler_output.hpp"
+#ifdef DELA_MPI
+#include "euler/distributed_model.hpp"
+#endif
 
 namespace dela::euler {
 
 void run_distributed_transient(AnalysisContext& ctx, Model& m) {
-  const TransientResult r = ctx.transient(m);
-  if (!r.failed) m.summarize(r.t_reached, r.y, ctx.result.summary);
+#ifdef DELA_MPI
+  auto& d = dynamic_cast<DistributedEulerModel&>(m);
+  const TransientResult r = ctx.transient(d);
   ctx.result.summary["steps"] = double(r.stats.steps);
   ctx.result.summary["rhs_evals"] = double(r.stats.rhs_evals);
+  if (!r.y.empty()) {
+    if (!r.failed) d.summarize(r.t_reached, r.y, ctx.result.summary);
+    const std::vector<double> y = d.gather_on_rank0(r.y);  // collective; empty off rank 0
+    if (ctx.out.enabled()) {
+      const auto e = make_euler_model(ctx.cfg);
+      if (!r.failed) write_cp_cuts(*e, r.t_reached, y, ctx.cfg, ctx.out, ctx.result.summary);
+      write_flow_vtu(*e, r.t_reached, y, ctx.out, "flow.vtu");
+      if (e->has_walls()) ctx.out.write("wall_cp.csv", wall_cp_csv(*e, r.t_reached, y));
+    }
+  }
   if (ctx.out.enabled() && r.history.rows.size() > 1) {
     PlotSpec spec;
     spec.title = ctx.cfg.text("case.title");
     spec.xlabel = r.history.columns[0];
     const auto t = r.history.column(0);
     for (std::size_t j = 1; j < r.history.columns.size(); ++j)
-      spec.series.push_back({r.history.columns[j], t, r.history.column(j), "-"});
+      if (r.history.columns[j].rfind("C", 0) == 0 || (!d.has_walls() && j < 3))
+        spec.series.push_back({r.history.columns[j], t, r.history.column(j), "-"});
     plot_png(ctx.out.file("history.png"), spec);
   }
   if (r.failed) throw SolverError(r.failure, r.t_reached);
+#else
+  (void)ctx, (void)m;
+  throw std::logic_error("a distributed Euler model in a build without MPI");
+#endif
 }
 
 }  // namespace dela::euler
