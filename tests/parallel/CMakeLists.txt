@@ -19,4 +19,17 @@ if(DELA_MPI)
                            ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
     endforeach()
   endforeach()
+  # `mpirun -np N dela run` of Euler cases against the serial run (files, numbers, bad input).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    foreach(np 2 3)
+      add_test(NAME mpi_dela_run_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/euler_wedge.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_dela_run_np${np} --case.analysis=euler.transient
+                       --run.t_end=0.05 --run.output_dt=0.025 --integrator.dt=0.001
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(mpi_dela_run_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
+    endforeach()
+  endif()
 endif()

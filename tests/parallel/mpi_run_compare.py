@@ -1,0 +1,65 @@
+#!/usr/bin/env python3
+"""`mpirun -np N dela run` against the serial `dela run` of the same Euler case (label mpi).
+
+usage: mpi_run_compare.py DELA MPIEXEC NP CASE WORKDIR [--override ...]   (CASE's folder holds euler_vortex.cfg)
+
+Checks: the same files; history.csv, wall_cp.csv, flow.vtu and summary.json agree number by
+number to 1e-11 relative (the files print 12 significant digits, so two runs whose sums differ
+only in order can differ in the last printed digit); then bad input (more ranks than mesh
+nodes) exits 1 with one error line and writes nothing.
+"""
+import json, os, re, shutil, subprocess, sys
+
+dela, mpiexec, nranks, case, work = sys.argv[1:6]
+overrides = sys.argv[6:]
+env = dict(os.environ, OMP_WAIT_POLICY="passive", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+mpi = [mpiexec, "-n", nranks, "--oversubscribe"]
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+ser, par = os.path.join(work, "serial"), os.path.join(work, "mpi")
+args = ["run", case, "--no-plots", "--quiet", "--euler.threads=1"] + overrides
+subprocess.run([dela] + args + ["--output", ser], env=env, check=True)
+subprocess.run(mpi + [dela] + args + ["--output", par], env=env, check=True)
+
+failures = []
+NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def compare_numbers(name, a, b):
+    na, nb = NUM.findall(a), NUM.findall(b)
+    if len(na) != len(nb):
+        failures.append(f"{name}: {len(na)} numbers serial, {len(nb)} with {nranks} ranks")
+        return
+    worst = 0.0
+    for x, y in zip(na, nb):
+        x, y = float(x), float(y)
+        worst = max(worst, abs(x - y) / max(abs(x), 1.0))
+    print(f"{name}: {len(na)} numbers, worst relative difference {worst:.3g}")
+    if worst > 1e-11:
+        failures.append(f"{name}: worst relative difference {worst:.3g} > 1e-11")
+
+
+files = sorted(f for f in os.listdir(ser) if f != "run_info.json")
+if sorted(f for f in os.listdir(par) if f != "run_info.json") != files:
+    failures.append(f"files differ: {files} vs {sorted(os.listdir(par))}")
+for f in ("history.csv", "wall_cp.csv", "flow.vtu"):
+    if f in files:
+        compare_numbers(f, open(os.path.join(ser, f)).read(), open(os.path.join(par, f)).read())
+s, p = (json.load(open(os.path.join(d, "summary.json"))) for d in (ser, par))
+for k, v in s.items():
+    if isinstance(v, float) and k not in ("wall_s",):
+        if abs(v - p[k]) > 1e-11 * max(abs(v), 1.0) and not (k == "totals_change_rel" and abs(v - p[k]) < 1e-14):
+            failures.append(f"summary.json {k}: {v} serial, {p[k]} with {nranks} ranks")
+
+# More ranks than nodes (the periodic square at h = 8 has 7): exit 1, one line, nothing written.
+bad = os.path.join(work, "bad")
+square = os.path.join(os.path.dirname(case), "euler_vortex.cfg")
+r = subprocess.run([mpiexec, "-n", "8", "--oversubscribe", dela, "run", square, "--no-plots", "--output", bad,
+                    "--euler_mesh.h=8"], env=env, capture_output=True, text=True)
+lines = [l for l in r.stderr.splitlines() if l.startswith("dela:")]
+if r.returncode != 1 or len(lines) != 1 or "ranks for a mesh of" not in lines[0] or os.path.exists(bad):
+    failures.append(f"more ranks than nodes: exit {r.returncode}, dela lines {lines}")
+
+for f in failures:
+    print("FAIL:", f)
+sys.exit(1 if failures else 0)
