@@ -4,7 +4,6 @@
 // rank 0, which builds the serial model of the same case for them (flow.vtu, wall_cp.csv, the
 // cp cuts), so they are the serial writers' files, one VTU and no pieces.
 #include "core/errors.hpp"
-#include "core/plot.hpp"
 #include "core/transient.hpp"
 #include "euler/euler_analyses.hpp"
 #include "euler/euler_config.hpp"
@@ -31,16 +30,7 @@ void run_distributed_transient(AnalysisContext& ctx, Model& m) {
       if (e->has_walls()) ctx.out.write("wall_cp.csv", wall_cp_csv(*e, r.t_reached, y));
     }
   }
-  if (ctx.out.enabled() && r.history.rows.size() > 1) {
-    PlotSpec spec;
-    spec.title = ctx.cfg.text("case.title");
-    spec.xlabel = r.history.columns[0];
-    const auto t = r.history.column(0);
-    for (std::size_t j = 1; j < r.history.columns.size(); ++j)
-      if (r.history.columns[j].rfind("C", 0) == 0 || (!d.has_walls() && j < 3))
-        spec.series.push_back({r.history.columns[j], t, r.history.column(j), "-"});
-    plot_png(ctx.out.file("history.png"), spec);
-  }
+  plot_history(ctx, r.history, d.has_walls());
   if (r.failed) throw SolverError(r.failure, r.t_reached);
 #else
   (void)ctx, (void)m;

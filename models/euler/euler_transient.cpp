@@ -21,6 +21,18 @@ void check_euler_model(const Config& c) {
     c.fail("case.model", "euler analyses need model = euler, got '" + c.text("case.model") + "'");
 }
 
+void plot_history(const AnalysisContext& ctx, const Table& history, bool walls) {
+  if (!ctx.out.enabled() || history.rows.size() < 2) return;
+  PlotSpec spec;
+  spec.title = ctx.cfg.text("case.title");
+  spec.xlabel = history.columns[0];
+  const auto t = history.column(0);
+  for (std::size_t j = 1; j < history.columns.size(); ++j)
+    if (history.columns[j].rfind("C", 0) == 0 || (!walls && j < 3))
+      spec.series.push_back({history.columns[j], t, history.column(j), "-"});
+  plot_png(ctx.out.file("history.png"), spec);
+}
+
 void run_euler_transient(AnalysisContext& ctx) {
   auto model = ctx.make_model();
   if (model->distribution()) return run_distributed_transient(ctx, *model);
@@ -35,16 +47,7 @@ void run_euler_transient(AnalysisContext& ctx) {
     write_flow_vtu(e, r.t_reached, r.y, ctx.out, "flow.vtu");
     if (e.has_walls() && ctx.out.enabled()) ctx.out.write("wall_cp.csv", wall_cp_csv(e, r.t_reached, r.y));
   }
-  if (ctx.out.enabled() && r.history.rows.size() > 1) {
-    PlotSpec spec;
-    spec.title = ctx.cfg.text("case.title");
-    spec.xlabel = r.history.columns[0];
-    const auto t = r.history.column(0);
-    for (std::size_t j = 1; j < r.history.columns.size(); ++j)
-      if (r.history.columns[j].rfind("C", 0) == 0 || (!e.has_walls() && j < 3))
-        spec.series.push_back({r.history.columns[j], t, r.history.column(j), "-"});
-    plot_png(ctx.out.file("history.png"), spec);
-  }
+  plot_history(ctx, r.history, e.has_walls());
   if (r.failed) {
     if (ctx.out.enabled() && !r.y.empty()) {
       Checkpoint c{r.t_reached, 0.0,           r.y, r.history, r.stats, physics_fingerprint(ctx.cfg),
