@@ -8,7 +8,8 @@
 //   - steady: pseudo-steps of local time stepping (the euler.steady iteration) on the same box;
 //   - the freestream on the deforming mesh stays uniform to round-off (GCL) on the partition;
 //   - a non-physical state on one rank is a RecoverableStateError on every rank, and an adaptive
-//     integration from it fails with a SolverError on every rank (exit 2 together).
+//     integration from it fails with a SolverError on every rank (exit 2 together); a too-large
+//     first step is reduced on every rank alike and the run reaches the serial answer.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -192,6 +193,64 @@ TEST(MpiEuler, FreestreamStaysUniformOnTheDeformingPartition) {
   const auto V = dist.volume_block().view(std::span<const double>(y)), V0 = dist.volume_block().view(std::span<const double>(y0));
   for (std::size_t i = 0; i < V.size(); ++i) dv = std::max(dv, std::abs(V[i] - V0[i]) / V0[i]);
   EXPECT_GT(comm.max(dv), 1e-3);
+}
+
+// Counts the evaluations that threw RecoverableStateError (and passes them on).
+template <class M>
+class CountingRecoverable final : public Model {
+ public:
+  explicit CountingRecoverable(M& m) : m_(m) {}
+  std::optional<StateDistribution> distribution() const override { return m_.distribution(); }
+  const StateLayout& layout() const override { return m_.layout(); }
+  void initial_state(std::span<double> y0) const override { m_.initial_state(y0); }
+  void rhs(double t, std::span<const double> y, std::span<double> f) override {
+    try {
+      m_.rhs(t, y, f);
+    } catch (const RecoverableStateError&) {
+      ++recovered;
+      throw;
+    }
+  }
+  double stable_step(double t, std::span<const double> y) const override { return m_.stable_step(t, y); }
+  int recovered = 0;
+
+ private:
+  M& m_;
+};
+
+// A first step far beyond the stable one makes some predicted state non-physical (on one rank
+// or several): every rank sees the RecoverableStateError, CVODE shrinks the step on all of them
+// alike, and the run reaches t_end with the serial answer (to the serial run's own round-off
+// sensitivity: Adams' adaptive order and step amplify a 1e-15 change to ~1e-7 here).
+TEST(MpiEuler, ANonPhysicalStageStateMakesEveryRankReduceTheStep) {
+  const parallel::Communicator comm;
+  DistributedEulerModel dist(steady_box(), comm);
+  EulerModel serial(steady_box());
+  CountingRecoverable<DistributedEulerModel> cd(dist);
+  CountingRecoverable<EulerModel> cs(serial);
+  std::vector<double> yd(dist.size()), ys(serial.size());
+  dist.initial_state(yd);
+  serial.initial_state(ys);
+  // CVODE retries a step whose rhs failed recoverably (ERKStep does not: it stops).
+  const std::string adams = "method = cvode-adams\nrtol = 1e-8\natol = 1e-10\ninitial_dt = 1\n";
+  std::vector<double> yp = ys;
+  for (std::size_t i = 0; i < yp.size(); ++i) yp[i] *= 1.0 + ((i % 2) ? 1e-15 : -1e-15);
+  integrate(cd, yd, adams, 1.0);
+  integrate(cs, ys, adams, 1.0);
+  EXPECT_GT(cs.recovered, 0);  // the serial run did hit a non-physical state
+  EXPECT_EQ(comm.min(cd.recovered), comm.max(cd.recovered));  // every rank, the same times
+  EXPECT_EQ(cd.recovered, cs.recovered);
+  EulerModel perturbed(steady_box());
+  integrate(perturbed, yp, adams, 1.0);
+  double scale = 0.0, moved = 0.0;
+  for (double v : ys) scale = std::max(scale, std::abs(v));
+  for (std::size_t i = 0; i < yp.size(); ++i) moved = std::max(moved, std::abs(yp[i] - ys[i]) / scale);
+  const double worst = worst_relative(dist, yd, serial, ys);
+  EXPECT_LE(worst, 10 * moved + 1e-14);
+  if (comm.rank() == 0)
+    std::printf("[mpi] %d ranks: %d recoverable failures on every rank, as in the serial run; worst relative "
+                "difference %.3g (serial under 1e-15 perturbation: %.3g)\n",
+                comm.size(), cd.recovered, worst, moved);
 }
 
 TEST(MpiEuler, ANonPhysicalStateOnOneRankFailsOnEveryRank) {
