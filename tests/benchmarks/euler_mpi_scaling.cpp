@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "euler/distributed_model.hpp"
+#include "euler_m6_flow.hpp"
 #include "fem/gmsh_simplex.hpp"
 #include "fem/mesh_ordering.hpp"
 #include "fem/simplex_box.hpp"
@@ -32,14 +33,9 @@ namespace {
 EulerSetup setup_for(fem::SimplexMesh mesh) {
   EulerSetup s;
   s.mesh = std::move(mesh);
-  const double M = 0.8395, a = 3.06 * 3.14159265358979 / 180.0, u = M * std::cos(a), w = M * std::sin(a);
-  s.w_inf = {1.0, u, 0.0, w, 1.0 / 1.4 / 0.4 + 0.5 * M * M};
-  for (const auto& g : s.mesh.groups) s.boundary[g] = g == "wall" || g == "symmetry" ? g : "farfield";
-  s.initial = [u, w](double, const double* x, double* W) {
-    const double rho = 1.0 + 0.05 * std::sin(x[0]) * std::cos(0.5 * x[1] + x[2]);
-    W[0] = rho, W[1] = rho * u, W[2] = 0.0, W[3] = rho * w;
-    W[4] = 1.0 / 1.4 / 0.4 + 0.5 * rho * (u * u + w * w);
-  };
+  m6_flow(s);
+  for (const auto& g : s.mesh.groups)
+    if (!s.boundary.count(g)) s.boundary[g] = "farfield";  // the box's faces
   s.motion.amplitude = 0.02;
   s.motion.direction = {1.0, 0.5, 0.2};
   return s;

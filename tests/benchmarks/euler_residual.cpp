@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "euler/euler_model.hpp"
+#include "euler_m6_flow.hpp"
 #include "fem/p1_geometry.hpp"
 #include "fem/gmsh_simplex.hpp"
 #include "fem/mesh_ordering.hpp"
@@ -56,17 +57,7 @@ EulerSetup setup_for(fem::SimplexMesh mesh, bool box) {
       W[4] = 1.0 / 1.4 / 0.4 + 0.5 * rho * (0.64 + 0.01 + 0.0025 * x[2] * x[2]);
     };
   } else {
-    const double M = 0.8395, a = 3.06 * 3.14159265358979 / 180.0, u = M * std::cos(a), w = M * std::sin(a);
-    s.w_inf = {1.0, u, 0.0, w, 1.0 / 1.4 / 0.4 + 0.5 * M * M};
-    for (const auto& g : s.mesh.groups)
-      if (g == "wall" || g == "symmetry" || g == "farfield") s.boundary[g] = g == "symmetry" ? "symmetry" : g;
-    // A smooth perturbation of the freestream so that the pressure switch and the far-field
-    // branches see a non-uniform state.
-    s.initial = [u, w](double, const double* x, double* W) {
-      const double rho = 1.0 + 0.05 * std::sin(x[0]) * std::cos(0.5 * x[1] + x[2]);
-      W[0] = rho, W[1] = rho * u, W[2] = 0.0, W[3] = rho * w;
-      W[4] = 1.0 / 1.4 / 0.4 + 0.5 * rho * (u * u + w * w);
-    };
+    m6_flow(s);
   }
   s.motion.amplitude = 0.02;
   s.motion.direction = {1.0, 0.5, 0.2};
