@@ -81,6 +81,7 @@ struct SweepSectionOptions {
   long threads = 0;
   bool keep_runs = false;
   bool fit_onset = false;
+  bool continuation = false;
   double onset_range = 0.1;
   template <class B>
   static void bind(B& b) {
@@ -96,6 +97,10 @@ struct SweepSectionOptions {
         .flag("keep_runs", &S::keep_runs,
               "keep every point's output in OUT/runs/<value>/ (summary, history, checkpoints "
               "with [run] checkpoint_dt): a sweep run again into the same OUT resumes")
+        .flag("continuation", &S::continuation,
+              "lco_sweep: run the values one after another in the order given, each from the "
+              "previous value's final state (follows one LCO branch; list the values up and "
+              "down to show hysteresis); not resumable, threads unused")
         .flag("fit_onset", &S::fit_onset, "lco_sweep: fit A ∝ (λ − λ_cr)^p near onset")
         .real("onset_range", &S::onset_range,
               "lco_sweep: fit points with 0 < (λ − λ_cr)/λ_cr ≤ this", Range::positive());

@@ -17,20 +17,24 @@ namespace dela::modal_vk {
 namespace {
 
 // Runs `analysis` for every swept value through run_sweep (core/sweep.hpp), in point order;
-// an InputError in any point is re-thrown.
+// an InputError in any point is re-thrown. With `continuation` (lco_sweep) the points run in
+// sequence through run_continuation, each from the previous point's final state; the point
+// names then carry their position, as a value may appear twice (up and down).
 std::vector<CaseResult> run_points(AnalysisContext& ctx, const SweepSectionOptions& o,
                                    const std::string& analysis, const std::vector<double>& values) {
   std::vector<SweepPoint> points;
-  for (double v : values) {
-    const std::string value = format_real(v, 17);
-    points.push_back({o.parameter + "=" + format_real(v, 10),
+  const bool chain = o.continuation && analysis == "modal_vk.lco";
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::string value = format_real(values[i], 17);
+    const std::string name = o.parameter + "=" + format_real(values[i], 10);
+    points.push_back({chain ? std::to_string(i) + "_" + name : name,
                       {"case.analysis=" + analysis, o.parameter + "=" + value}});
   }
   SweepOptions so;
   so.what = analysis == "modal_vk.lco" ? "modal_vk.lco_sweep" : "modal_vk.boundary_sweep";
   so.threads = o.threads;
   so.keep_runs = o.keep_runs;
-  return run_sweep(ctx, points, so);
+  return chain ? run_continuation(ctx, points, so) : run_sweep(ctx, points, so);
 }
 
 double get(const Summary& s, const std::string& k, double def = NAN) {

@@ -76,11 +76,44 @@ WindowStats window(const Samples& s, const std::vector<Peak>& mx, const std::vec
   return w;
 }
 
-// Period from the last `cycles` maxima of W_probe (median of the intervals); 0 if too few.
-double last_period(const std::vector<Peak>& mx, int cycles) {
+// Maxima per cycle: the smallest k (up to kMaxPeaksPerCycle) for which the last `cycles`
+// periods of maxima repeat with lag k, |v_i - v_(i-k)| <= kRepeatTol of the half range; 1 if
+// none does (a transient, or aperiodic motion). The probe may lie near a node line of a mode
+// of the cycle (the panel centre and the (2,1) component): above lambda ~ 1100 its signal has
+// 2-3 maxima per cycle, and the intervals between successive maxima are fractions of the period
+// (16x5 modes at lambda = 1100: "frequency" 160.8 against 66.8 at x = 0.75a; README of
+// validation/plate_piston_lco). piston_theory's lco_measure times the cycle at another point
+// instead; here the probe is the only recorded point, so the repeat of the maxima sequence
+// identifies the cycle. A single-peaked cycle gives k = 1: the period is then computed as before.
+constexpr int kMaxPeaksPerCycle = 4;
+constexpr double kRepeatTol = 1e-2;
+
+int peaks_per_cycle(const std::vector<Peak>& mx, const std::vector<Peak>& mn, int cycles) {
+  const std::size_t n = mx.size();
+  for (int k = 1; k <= kMaxPeaksPerCycle; ++k) {
+    const std::size_t span = static_cast<std::size_t>(cycles) * k;
+    if (n < span + k) break;
+    double hi = -INFINITY, lo = INFINITY;
+    for (std::size_t i = n - span - k; i < n; ++i) hi = std::max(hi, mx[i].v);
+    for (const auto& p : mn)
+      if (p.t >= mx[n - span - k].t) lo = std::min(lo, p.v);
+    const double half = 0.5 * (hi - lo);
+    if (!(half > 0.0)) break;
+    bool repeats = true;
+    for (std::size_t i = n - span; i < n && repeats; ++i)
+      repeats = std::abs(mx[i].v - mx[i - k].v) <= kRepeatTol * half;
+    if (repeats) return k;
+  }
+  return 1;
+}
+
+// Period from the last `cycles` periods of maxima of W_probe (median of the lag-k intervals,
+// k maxima per cycle); 0 if too few.
+double last_period(const std::vector<Peak>& mx, const std::vector<Peak>& mn, int cycles) {
   if (mx.size() < static_cast<std::size_t>(cycles) + 1) return 0.0;
+  const std::size_t k = static_cast<std::size_t>(peaks_per_cycle(mx, mn, cycles));
   std::vector<double> d;
-  for (std::size_t i = mx.size() - cycles; i < mx.size(); ++i) d.push_back(mx[i].t - mx[i - 1].t);
+  for (std::size_t i = mx.size() - cycles * k; i < mx.size(); ++i) d.push_back(mx[i].t - mx[i - k].t);
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2];
 }
@@ -166,7 +199,7 @@ LcoResult assess_lco(const Samples& s, const LcoOptions& opt, bool final) {
   w.mx = extrema(s.t, s.w, 1.0);
   w.mn = extrema(s.t, s.w, -1.0);
   w.pm = extrema(s.t, s.wmax, 1.0);
-  w.period = last_period(w.mx, opt.cycles);
+  w.period = last_period(w.mx, w.mn, opt.cycles);
   w.Tw = w.period > 0.0 ? std::max(opt.cycles * w.period, 1e-12) : opt.min_window;
   w.t1 = s.t.back();
   const double Tw = w.Tw, t1 = w.t1;

@@ -16,12 +16,20 @@
 // streamwise mode, so its amplitude is more sensitive to the mode mix than these two.
 // Files: lco_compare.csv (t, tau, w/h at the probe and the point, max|w|/h, per structure),
 // lco_compare.png (probe histories).
+// Continuation ([piston_theory_lco_compare] lambdas, issue 18): above lambda ~ 950 the panel
+// has two stable LCOs and a run from rest lands on either, depending on the mesh. With a list
+// of lambdas every (structure, mesh) sub-run becomes a chain over them (core/sweep.hpp
+// run_continuation): step s starts from the final state of step s - 1 at the same mesh, so all
+// meshes, and the modal model's modal_vk.lco_sweep with continuation, follow the same branch.
+// The keys above then end in _s<s>, lambda_s<s> is the step's lambda; lco_continuation.csv
+// and .png hold them per step.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 
 #include "core/errors.hpp"
+#include "core/parallel.hpp"
 #include "core/plot.hpp"
 #include "core/richardson.hpp"
 #include "core/registry.hpp"
@@ -195,7 +203,8 @@ void put_summary(Summary& sum, const SubRun& s, const std::string& key, const St
 }
 
 // Mesh limit from the last three meshes of the sequence (cell size 1/n).
-void put_extrapolation(Summary& sum, const std::vector<SubRun>& runs, const Study& st) {
+void put_extrapolation(Summary& sum, const std::vector<SubRun>& runs, const Study& st,
+                       const std::string& suffix = "") {
   const std::size_t per = st.per;
   const auto& meshes = st.meshes;
   if (meshes.size() < 3) return;
@@ -210,9 +219,9 @@ void put_extrapolation(Summary& sum, const std::vector<SubRun>& runs, const Stud
         runs[j].lco2.measured && runs[j + 1].lco2.measured && runs[j + 2].lco2.measured;
     auto put = [&](const std::string& what, std::array<double, 3> v) {
       const Extrapolation e = measured ? richardson(hs, v) : Extrapolation{};
-      sum[what + "_" + key + "_extrapolated"] = e.limit;
-      sum[what + "_" + key + "_extrapolated_p2"] = e.limit_p2;
-      sum[what + "_" + key + "_order"] = e.order;
+      sum[what + "_" + key + "_extrapolated" + suffix] = e.limit;
+      sum[what + "_" + key + "_extrapolated_p2" + suffix] = e.limit_p2;
+      sum[what + "_" + key + "_order" + suffix] = e.order;
     };
     put("amplitude",
         {runs[j].lco.amplitude, runs[j + 1].lco.amplitude, runs[j + 2].lco.amplitude});
@@ -223,9 +232,9 @@ void put_extrapolation(Summary& sum, const std::vector<SubRun>& runs, const Stud
                                                          runs[j + 1].lco2.amplitude,
                                                          runs[j + 2].lco2.amplitude})
                                        : Extrapolation{};
-    sum["amplitude_point_" + key + "_extrapolated"] = e2.limit;
-    sum["amplitude_point_" + key + "_extrapolated_p2"] = e2.limit_p2;
-    sum["amplitude_point_" + key + "_order"] = e2.order;
+    sum["amplitude_point_" + key + "_extrapolated" + suffix] = e2.limit;
+    sum["amplitude_point_" + key + "_extrapolated_p2" + suffix] = e2.limit_p2;
+    sum["amplitude_point_" + key + "_order" + suffix] = e2.order;
   }
 }
 
@@ -300,6 +309,74 @@ PlotSpec history_plot(const std::vector<SubRun>& runs, const Study& st) {
   return spec;
 }
 
+// Continuation in lambda: one chain per (structure, mesh), `threads` chains at a time; step s
+// of every chain is [j][s].
+std::vector<std::vector<CaseResult>> run_chains(AnalysisContext& ctx, const Study& st) {
+  const std::vector<SweepPoint> base = sweep_points(st);
+  const std::vector<double>& lambdas = st.lo.lambdas;
+  std::vector<std::vector<CaseResult>> out(base.size());
+  parallel_for(
+      base.size(),
+      [&](std::size_t j) {
+        std::vector<SweepPoint> chain;
+        for (std::size_t s = 0; s < lambdas.size(); ++s) {
+          SweepPoint p = base[j];
+          p.name += " s" + std::to_string(s) + " lambda=" + format_real(lambdas[s], 10);
+          p.overrides.push_back("piston_theory.lambda=" + format_real(lambdas[s], 17));
+          chain.push_back(std::move(p));
+        }
+        out[j] = run_continuation(ctx, chain, SweepOptions{"lco_compare", 1, true, true});
+      },
+      st.lo.threads);
+  return out;
+}
+
+// The continuation's summary (keys _s<s>) and its table: per step, lambda and each sub-run's
+// amplitudes and frequency, then the mesh limits.
+void summarize_chains(AnalysisContext& ctx, const std::vector<std::vector<CaseResult>>& chains,
+                      const Study& st) {
+  auto& sum = ctx.result.summary;
+  const std::vector<double>& lambdas = st.lo.lambdas;
+  Table t;
+  t.columns = {"step [-]", "lambda [-]"};
+  for (std::size_t j = 0; j < chains.size(); ++j)
+    for (const char* what : {"w_point/h ", "w_probe/h ", "omega "})
+      t.columns.push_back(what + st.label(j) + " [-]");
+  t.notes.push_back("piston_theory.lco_compare continuation: step s starts from step s - 1's "
+                    "final state at the same mesh; half peak-to-peak amplitudes, omega in tau");
+  std::string failures;
+  PlotSpec spec;
+  spec.title = "LCO branch followed in lambda (continuation)";
+  spec.xlabel = "lambda";
+  spec.ylabel = "w/h at x = point_x (half peak-to-peak)";
+  spec.series.resize(chains.size());
+  for (std::size_t j = 0; j < chains.size(); ++j) spec.series[j] = {st.label(j), {}, {}, "o-"};
+  for (std::size_t s = 0; s < lambdas.size(); ++s) {
+    const std::string suffix = "_s" + std::to_string(s);
+    std::vector<SubRun> runs;
+    std::vector<double> row = {double(s), lambdas[s]};
+    for (std::size_t j = 0; j < chains.size(); ++j) {
+      runs.push_back(measure(chains[j][s], st));
+      const SubRun& r = runs.back();
+      put_summary(sum, r, st.key(j) + suffix, st);
+      if (r.failed) failures += st.label(j) + " lambda " + format_real(lambdas[s]) + ": " + r.failure + "; ";
+      row.insert(row.end(), {r.lco2.amplitude, r.lco.amplitude, r.frequency() * st.T_s});
+      spec.series[j].x.push_back(lambdas[s]);
+      spec.series[j].y.push_back(r.lco2.amplitude);
+    }
+    sum["lambda" + suffix] = lambdas[s];
+    put_extrapolation(sum, runs, st, suffix);
+    t.add_row(row);
+  }
+  if (!failures.empty()) {
+    ctx.result.failed = true;
+    ctx.result.failure = "piston_theory.lco_compare: " + failures;
+  }
+  if (!ctx.out.enabled()) return;
+  ctx.out.write("lco_continuation.csv", t.csv());
+  plot_png(ctx.out.file("lco_continuation.png"), spec);
+}
+
 }  // namespace
 
 // The sub-runs go through run_sweep: progress per finished point and the sub-runs' own
@@ -308,6 +385,7 @@ PlotSpec history_plot(const std::vector<SubRun>& runs, const Study& st) {
 // interrupted ones from their checkpoint.bin if [run] checkpoint_dt is set).
 void run_lco_compare(AnalysisContext& ctx) {
   const Study st = read_study(ctx);
+  if (!st.lo.lambdas.empty()) return summarize_chains(ctx, run_chains(ctx, st), st);
   const std::vector<CaseResult> results = run_sweep(
       ctx, sweep_points(st), SweepOptions{"lco_compare", st.lo.threads, true, true});
   std::vector<SubRun> runs;

@@ -17,7 +17,7 @@ struct LcoCompareOptions {
   int cycles = 4;
   double settle_tol = 5e-3, point_x = 0.75, point_y = 0.5;
   long threads = 1;
-  std::vector<double> meshes;
+  std::vector<double> meshes, lambdas;
 
   template <class B>
   static void bind(B& b) {
@@ -43,7 +43,13 @@ struct LcoCompareOptions {
                "optional mesh sequence n (n x n cells, overrides plate_fe.n_chord/n_span): every "
                "structure is run on each; with 3 or more, the amplitude and frequency are "
                "Richardson-extrapolated from the last three (empty: the case's own mesh)",
-               Range::at_least(2.0));
+               Range::at_least(2.0))
+        .reals("lambdas", &L::lambdas,
+               "optional continuation in piston_theory.lambda: every (structure, mesh) runs "
+               "these values in the order given, each from the previous value's final state "
+               "(follows one LCO branch; list them up and down for both branches); summary "
+               "keys of step s end in _s<s> (empty: the case's own lambda, one run each)",
+               Range::positive());
   }
 };
 

@@ -3,8 +3,12 @@
 #include <chrono>
 #include <cctype>
 #include <cstdio>
+#include <cstdint>
 #include <mutex>
 
+#include <unistd.h>
+
+#include "core/config.hpp"
 #include "core/parallel.hpp"
 #include "core/transient.hpp"
 
@@ -20,7 +24,69 @@ std::string folder_name(const std::string& name) {
   return f.empty() ? "point" : f;
 }
 
+// The start of a continuation point: its state y at the sub-case's t0 as a checkpoint with the
+// physics, layout and history columns the sub-case's restart checks expect (core/transient.hpp).
+void write_start(const AnalysisContext& ctx, const std::vector<std::string>& overrides,
+                 const std::vector<double>& y, const std::filesystem::path& file) {
+  RawConfig raw = ctx.cfg.raw();
+  raw.apply_overrides(overrides);
+  const Config sub(raw, ctx.cfg.schema());
+  const auto model =
+      ctx.registry.model(sub.text("case.model"), sub.origin("case.model"), "case.model").make(sub);
+  Checkpoint c;
+  c.t = TransientOptions::from(sub).t0;
+  c.y = y;
+  c.history.columns.push_back(model->time_label());
+  for (const auto& d : model->diagnostic_names()) c.history.columns.push_back(d);
+  c.physics = physics_fingerprint(sub);
+  c.layout = model->layout().describe();
+  c.save(file);
+}
+
 }  // namespace
+
+std::vector<CaseResult> run_continuation(const AnalysisContext& ctx,
+                                         const std::vector<SweepPoint>& points,
+                                         const SweepOptions& opt) {
+  namespace fs = std::filesystem;
+  const bool keep = opt.keep_runs && ctx.out.enabled();
+  const fs::path tmp = fs::temp_directory_path() /
+                       ("dela_continuation_" + std::to_string(::getpid()) + "_" +
+                        std::to_string(reinterpret_cast<std::uintptr_t>(&points)) + ".bin");
+  std::vector<CaseResult> out(points.size());
+  std::string stopped;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (!stopped.empty()) {
+      out[i].failed = true;
+      out[i].failure = "continuation stopped at " + stopped;
+      continue;
+    }
+    RunOptions sub;
+    sub.progress = ctx.run.progress && opt.sub_progress;
+    sub.progress_prefix = points[i].name + ": ";
+    std::vector<std::string> ov = points[i].overrides;
+    if (keep) {
+      sub.output_dir = ctx.out.path() / "runs" / folder_name(points[i].name);
+      ov.push_back("output.plots=false");
+    }
+    if (i > 0) {
+      const fs::path start = keep ? sub.output_dir / "start.bin" : tmp;
+      if (keep) fs::create_directories(sub.output_dir);
+      write_start(ctx, ov, out[i - 1].final_state, start);
+      sub.restart_file = start;
+    }
+    if (ctx.run.progress)
+      std::fprintf(stderr, "[dela] %s %zu/%zu start: %s%s\n", opt.what.c_str(), i + 1,
+                   points.size(), points[i].name.c_str(),
+                   i > 0 ? (" (from " + points[i - 1].name + ")").c_str() : "");
+    out[i] = ctx.subcase(ov, sub);
+    if (out[i].failed || out[i].final_state.empty()) stopped = points[i].name;
+    if (opt.on_done) opt.on_done(i, out[i]);
+  }
+  std::error_code ec;
+  fs::remove(tmp, ec);
+  return out;
+}
 
 std::vector<CaseResult> run_sweep(const AnalysisContext& ctx, const std::vector<SweepPoint>& points,
                                   const SweepOptions& opt) {

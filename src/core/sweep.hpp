@@ -42,6 +42,17 @@ using SubcaseRunner =
 // Inside an analysis: sub-cases of the analysis's own case, kept under its output folder.
 std::vector<CaseResult> run_sweep(const AnalysisContext& ctx, const std::vector<SweepPoint>& points,
                                   const SweepOptions& opt = {});
+// Continuation (issue 18: following one LCO branch in a parameter, up and down): the points
+// run one after another, and point i > 0 starts from the final state of point i - 1 instead of
+// its own initial state. The start is a checkpoint at the sub-case's t0 with that state, no
+// history and the sub-case's own physics, handed to it as RunOptions::restart_file
+// (OUT/runs/<name>/start.bin with keep_runs, else a temporary file). Not resumable: every point
+// runs (`threads` is not used). After a failed point the chain stops: the points after it are
+// returned failed ("continuation stopped at ...") and not run.
+std::vector<CaseResult> run_continuation(const AnalysisContext& ctx,
+                                         const std::vector<SweepPoint>& points,
+                                         const SweepOptions& opt = {});
+
 // The general form (tools): `keep_dir` is where OUT/runs/ goes ("" for none); `progress` turns
 // the per-point lines on.
 std::vector<CaseResult> run_sweep(const SubcaseRunner& run, const std::vector<SweepPoint>& points,

@@ -143,7 +143,10 @@ std::map<std::string, std::string> fingerprint_map(const std::string& text) {
 void check_restart(const Checkpoint& c, const Config& cfg, const TransientOptions& opt,
                    const std::string& file) {
   const std::string mine = physics_fingerprint(cfg);
-  if (c.physics != mine) {
+  // Compared as key -> value maps: the line order follows the schema's declaration order,
+  // which differs between analyses of the same case (a continuation start written by a sweep
+  // for its sub-case, core/sweep.hpp).
+  if (c.physics != mine && fingerprint_map(c.physics) != fingerprint_map(mine)) {
     const auto a = fingerprint_map(c.physics), b = fingerprint_map(mine);
     std::string diff;
     int n = 0;

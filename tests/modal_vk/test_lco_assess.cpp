@@ -37,6 +37,28 @@ TEST(ModalVkLco, SettlesOnGrowingThenSaturatingSine) {
   EXPECT_FALSE(assess_lco(early, {}, false).settled);
 }
 
+TEST(ModalVkLco, FrequencyOfAProbeWithSeveralMaximaPerCycle) {
+  // A probe near a node line of one mode of the cycle: the second and third harmonics give
+  // the signal three maxima per period 2 pi/30 (as the panel centre above lambda ~ 1100).
+  // The intervals between successive maxima are fractions of the period; the cycle is the
+  // lag after which the maxima repeat.
+  auto f = +[](double t) {
+    const double env = 1 - 0.8 * std::exp(-2 * t);
+    return env * (0.3 * std::sin(30 * t) + 0.25 * std::sin(60 * t + 1.0) +
+                  0.3 * std::sin(90 * t + 0.3));
+  };
+  const Samples s = make(12, 0.001, f);
+  int maxima = 0;  // in one period of the settled signal
+  for (double t = 10; t < 10 + 2 * pi / 30; t += 1e-5)
+    maxima += f(t) > f(t - 1e-5) && f(t) >= f(t + 1e-5);
+  ASSERT_GE(maxima, 2);
+  const LcoResult r = assess_lco(s, {}, true);
+  ASSERT_TRUE(r.settled) << r.message;
+  EXPECT_EQ(r.regime, Regime::lco);
+  EXPECT_NEAR(r.frequency, 30.0, 0.05);
+  EXPECT_NEAR(r.period, 2 * pi / 30, 1e-4);
+}
+
 TEST(ModalVkLco, SlowApproachIsNotSettledEarly) {
   // Near onset the cycle is approached slowly: A = 0.5 (1 + 0.2 e^{−0.05t}). Two windows that
   // differ by < 1e-3 occur already at t ≈ 50 with a 1.6 % error; the geometric remainder test
