@@ -107,9 +107,43 @@ int peaks_per_cycle(const std::vector<Peak>& mx, const std::vector<Peak>& mn, in
   return 1;
 }
 
+// The extrema without wiggles: a flat top with a shallow dip reads as two maxima in some
+// cycles and as one in others (the centre at lambda = 1200: maxima 0.470 and 0.495 with a
+// dip to 0.469 between them, the small one missing whenever the dip falls between samples),
+// so that no lag repeats. In time order, an extremum that differs from the one before by less
+// than kWiggle of the swing before that is dropped, and of two adjacent extrema of one kind
+// the larger (smaller) is kept. Without wiggles the lists come back unchanged.
+constexpr double kWiggle = 0.05;
+
+void drop_wiggles(std::vector<Peak>& mx, std::vector<Peak>& mn) {
+  struct E {
+    double t, v;
+    bool max;
+  };
+  std::vector<E> e;
+  for (const auto& p : mx) e.push_back({p.t, p.v, true});
+  for (const auto& p : mn) e.push_back({p.t, p.v, false});
+  std::stable_sort(e.begin(), e.end(), [](const E& a, const E& b) { return a.t < b.t; });
+  std::vector<E> k;
+  for (const E& x : e) {
+    if (!k.empty() && k.back().max == x.max) {
+      if (x.max ? x.v > k.back().v : x.v < k.back().v) k.back() = x;
+      continue;
+    }
+    const std::size_t n = k.size();
+    if (n >= 2 && std::abs(x.v - k[n - 1].v) < kWiggle * std::abs(k[n - 1].v - k[n - 2].v))
+      continue;
+    k.push_back(x);
+  }
+  mx.clear();
+  mn.clear();
+  for (const E& x : k) (x.max ? mx : mn).push_back({x.t, x.v});
+}
+
 // Period from the last `cycles` periods of maxima of W_probe (median of the lag-k intervals,
-// k maxima per cycle); 0 if too few.
-double last_period(const std::vector<Peak>& mx, const std::vector<Peak>& mn, int cycles) {
+// k maxima per cycle, wiggles dropped); 0 if too few.
+double last_period(std::vector<Peak> mx, std::vector<Peak> mn, int cycles) {
+  drop_wiggles(mx, mn);
   if (mx.size() < static_cast<std::size_t>(cycles) + 1) return 0.0;
   const std::size_t k = static_cast<std::size_t>(peaks_per_cycle(mx, mn, cycles));
   std::vector<double> d;

@@ -59,6 +59,19 @@ TEST(ModalVkLco, FrequencyOfAProbeWithSeveralMaximaPerCycle) {
   EXPECT_NEAR(r.period, 2 * pi / 30, 1e-4);
 }
 
+TEST(ModalVkLco, FrequencyOfAFlatTopWhoseShallowDipIsSometimesMissed) {
+  // sin + 0.12 sin(3 theta): a dip 0.2 % of the amplitude deep at the top and a bump at the
+  // bottom (3 maxima per period); sampled at 105 points per period the dip falls between
+  // samples in some cycles (2 maxima), so the maxima repeat with no fixed lag, as the panel
+  // centre at lambda = 1200 (successive maxima: "frequency" 65 here, 170 there).
+  auto f = +[](double t) {
+    return (1 - 0.8 * std::exp(-2 * t)) * (std::sin(30 * t) + 0.12 * std::sin(90 * t));
+  };
+  const LcoResult r = assess_lco(make(12, 0.002, f), {}, true);
+  ASSERT_TRUE(r.settled) << r.message;
+  EXPECT_NEAR(r.frequency, 30.0, 0.05);
+}
+
 TEST(ModalVkLco, SlowApproachIsNotSettledEarly) {
   // Near onset the cycle is approached slowly: A = 0.5 (1 + 0.2 e^{−0.05t}). Two windows that
   // differ by < 1e-3 occur already at t ≈ 50 with a 1.6 % error; the geometric remainder test

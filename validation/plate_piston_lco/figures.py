@@ -20,12 +20,19 @@ QUANTITIES = (
 
 
 def _rows_by_lambda(ctx, what):
+    """The rows of one quantity with their lambda: the override, else the run's resolved
+    piston_theory.lambda (the lambda = 800 rows of lco_compare.cfg carry none)."""
     want = f"{what}_von_karman_global_extrapolated"
     out = []
     for r in ctx.rows:
         if r["quantity"] == want:
-            lam = float(r["overrides_map"].get("piston_theory.lambda", "nan"))
-            out.append((lam, r))
+            lam = r["overrides_map"].get("piston_theory.lambda")
+            if lam is None:
+                try:
+                    lam = ctx.runs[r["run"]].option("piston_theory.lambda")
+                except (KeyError, OSError):
+                    lam = "nan"
+            out.append((float(lam), r))
     return sorted(out, key=lambda p: p[0])
 
 
