@@ -9,7 +9,9 @@
 //   not_settled       still drifting (e.g. slow growth close to onset): no amplitude reported.
 //
 // Stationarity test: the last three windows of length T_w (a whole number `cycles` of the
-// current period, measured from the last maxima of W_probe) are compared; the motion is
+// current period, measured from the last maxima of W_probe: wiggles of a flat top dropped,
+// and with k maxima per cycle the lag after which the maxima repeat, as near a node line of
+// one mode of the cycle — the panel centre above lambda ~ 1100, issue 18) are compared; the motion is
 // settled when the maxima and minima of W_probe and the maximum of max|W| change from window
 // to window by less than `rel_tol` of the amplitude AND the distance from the last window's
 // value to the settled value, estimated from the ratio of the last two changes (geometric
