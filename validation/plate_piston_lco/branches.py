@@ -5,10 +5,12 @@ continuation in lambda up and down: the modal von Karman model (modal_vk.lco_swe
 [piston_theory_lco_compare] lambdas). Not part of `dela validate` (the FE chains cost hours on
 the finer meshes); the commands are in README.md.
 
-Usage: branches.py MODAL_075 MODAL_050 FE_OUT PNG
-  MODAL_075, MODAL_050: output folders of the modal sweep with probe_x = 0.75 and 0.5
-                        (keep_runs: runs/<step>_modal_vk.lambda_<value>/summary.json)
-  FE_OUT:               output folder of the FE continuation (summary.json, keys _s<step>)
+Usage: branches.py PNG MODAL_OUT... [--fe FE_OUT...]
+  MODAL_OUT: output folder of a modal continuation sweep with probe_x = 0.75
+             (keep_runs: runs/<step>_modal_vk.lambda_<value>/summary.json), one line each
+  FE_OUT:    output folder of an FE continuation (summary.json, keys _s<step>), one line each
+Panels: w/h at 0.75a (half range) and the frequency against lambda; each sweep is drawn in its
+step order, so a rising and a falling sweep show the two branches and the jumps between them.
 """
 import json
 import math
@@ -35,36 +37,31 @@ def modal_steps(out):
     return sorted(steps, key=lambda p: p[0])
 
 
-def split(steps):
-    """The rising and the falling part of a lambda sequence (the turn point in both)."""
-    top = max(range(len(steps)), key=lambda i: steps[i][1])
-    return steps[: top + 1], steps[top:]
-
-
-def main(m075, m050, fe_out, png):
-    a075, a050 = modal_steps(m075), modal_steps(m050)
-    with open(os.path.join(fe_out, "summary.json")) as f:
+def fe_steps(out):
+    with open(os.path.join(out, "summary.json")) as f:
         fe = json.load(f)
     n = sum(1 for k in fe if k.startswith("lambda_s"))
-    fe_steps = [(s, fe[f"lambda_s{s}"], {
-        "point": fe.get(f"amplitude_point_von_karman_global_s{s}", math.nan),
-        "centre": fe.get(f"amplitude_von_karman_global_s{s}", math.nan),
-        "omega": fe.get(f"frequency_von_karman_global_s{s}", math.nan)}) for s in range(n)]
-    fig, axes = plt.subplots(1, 3, figsize=(15, 4.8), dpi=110)
-    panels = (("w/h at x = 0.75a (half range)", a075, "half_range_probe", "point"),
-              ("w/h at the centre (half range)", a050, "half_range_probe", "centre"),
-              ("LCO frequency ω (τ units)", a075, "frequency", "omega"))
-    for ax, (label, modal, key, fkey) in zip(axes, panels):
-        up, down = split(modal)
-        ax.plot([p[1] for p in up], [p[2].get(key, math.nan) for p in up], "k-o", ms=5,
-                label="modal 12x5, λ rising")
-        ax.plot([p[1] for p in down], [p[2].get(key, math.nan) for p in down], "k--s", ms=7,
-                mfc="none", label="modal 12x5, λ falling")
-        fup, fdown = split(fe_steps)
-        ax.plot([p[1] for p in fup], [p[2][fkey] for p in fup], "-o", color="tab:blue", ms=5,
-                label="FE 8x8x2, λ rising")
-        ax.plot([p[1] for p in fdown], [p[2][fkey] for p in fdown], "--s", color="tab:blue",
-                ms=7, mfc="none", label="FE 8x8x2, λ falling")
+    return [(s, fe[f"lambda_s{s}"], {
+        "half_range_probe": fe.get(f"amplitude_point_von_karman_global_s{s}", math.nan),
+        "frequency": fe.get(f"frequency_von_karman_global_s{s}", math.nan)}) for s in range(n)]
+
+
+def main(png, modal_outs, fe_outs):
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), dpi=110)
+    panels = (("w/h at x = 0.75a (half range)", "half_range_probe"),
+              ("LCO frequency ω (τ units)", "frequency"))
+    series = [("modal", o, modal_steps(o)) for o in modal_outs] + \
+             [("FE", o, fe_steps(o)) for o in fe_outs]
+    for ax, (label, key) in zip(axes, panels):
+        for k, (kind, out, steps) in enumerate(series):
+            lam = [p[1] for p in steps]
+            val = [p[2].get(key, math.nan) for p in steps]
+            rising = len(lam) > 1 and lam[1] > lam[0]
+            ax.plot(lam, val, ("-" if kind == "modal" else "--") + ("o" if rising else "s"),
+                    ms=5 if rising else 7, mfc=None if rising else "none",
+                    color=plt.cm.tab10(k),
+                    label=f"{kind} {os.path.basename(os.path.normpath(out))}, "
+                          f"λ {'rising' if rising else 'falling'}")
         finish(ax, "λ = 2qa³/(βD)  [-]", label)
     fig.suptitle("SS square panel, piston theory (μ/M = 0.005132, ν = 0.3): LCO branches "
                  "followed by continuation in λ (each point starts from the previous one)")
@@ -73,6 +70,8 @@ def main(m075, m050, fe_out, png):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 5:
+    args = sys.argv[1:]
+    if len(args) < 2:
         sys.exit(__doc__)
-    main(*sys.argv[1:])
+    fe = args.index("--fe") if "--fe" in args else len(args)
+    main(args[0], args[1:fe], args[fe + 1:])
