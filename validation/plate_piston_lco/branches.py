@@ -50,8 +50,11 @@ def main(png, modal_outs, fe_outs):
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), dpi=110)
     panels = (("w/h at x = 0.75a (half range)", "half_range_probe"),
               ("LCO frequency ω (τ units)", "frequency"))
-    series = [("modal", o, modal_steps(o)) for o in modal_outs] + \
-             [("FE", o, fe_steps(o)) for o in fe_outs]
+    def halves(steps):  # a sweep that turns (up, then down) drawn as two lines
+        top = max(range(len(steps)), key=lambda i: steps[i][1])
+        return [steps[: top + 1], steps[top:]] if 0 < top < len(steps) - 1 else [steps]
+    series = [("modal", o, h) for o in modal_outs for h in halves(modal_steps(o))] + \
+             [("FE", o, h) for o in fe_outs for h in halves(fe_steps(o))]
     for ax, (label, key) in zip(axes, panels):
         for k, (kind, out, steps) in enumerate(series):
             lam = [p[1] for p in steps]
