@@ -13,6 +13,7 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Mat15 = Eigen::Matrix<double, 15, 15>;
 using Mat18x15 = Eigen::Matrix<double, 18, 15>;
+using Mat21 = Eigen::Matrix<double, 21, 21>;
 
 inline Matrix3d skew(const Vector3d& v) {
   Matrix3d S;
@@ -24,11 +25,12 @@ inline Matrix3d skew(const Vector3d& v) {
 // path: the closed forms above c = 1e-4, where the cancellation in 1 - cos s costs at most
 // 4e-12 of B, i.e. 2e-16 of B psi x (psi x E); below, four terms of the series, exact to
 // rounding (the next ones are below c^4/9! < 3e-22). fem::rot_A/rot_B (12 terms with two
-// derivatives, a long dependent chain) serve the tangent.
+// derivatives, a long dependent chain) serve the tangent. The series multiply by the
+// reciprocals (folded at compile time): a division is a long-latency instruction on this chain.
 inline void values(double c, double& A, double& B) {
   if (c < 1e-4) {
-    A = 1.0 - c / 6.0 * (1.0 - c / 20.0 * (1.0 - c / 42.0));
-    B = 0.5 - c / 24.0 * (1.0 - c / 30.0 * (1.0 - c / 56.0));
+    A = 1.0 - c * (1.0 / 6.0) * (1.0 - c * (1.0 / 20.0) * (1.0 - c * (1.0 / 42.0)));
+    B = 0.5 - c * (1.0 / 24.0) * (1.0 - c * (1.0 / 30.0) * (1.0 - c * (1.0 / 56.0)));
     return;
   }
   const double s = std::sqrt(c);
@@ -41,7 +43,7 @@ inline void values(double c, double& A, double& B) {
 // H' = (1/(1 + t) - H)/(2t) costs at most 3e-12 of H', i.e. 1e-16 of beta (H' enters times t).
 inline void h_values(double t, double& H, double& dH) {
   if (t < 1e-4) {
-    H = 1.0 - t * (1.0 / 3.0 - t * (1.0 / 5.0 - t * (1.0 / 7.0 - t / 9.0)));
+    H = 1.0 - t * (1.0 / 3.0 - t * (1.0 / 5.0 - t * (1.0 / 7.0 - t * (1.0 / 9.0))));
     dH = -1.0 / 3.0 + t * (2.0 / 5.0 - t * (3.0 / 7.0 - t * (4.0 / 9.0 - t * (5.0 / 11.0))));
     return;
   }
@@ -71,7 +73,7 @@ struct Node {
     // C = (1 - A)/c: above c = 1e-4 the cancellation costs at most 1.3e-11 of C, i.e. 2e-16
     // of C psi x (psi x x); below, the series 1/3! - c/5! + c^2/7! - c^3/9! (next < 3e-24).
     if (c < 1e-4)
-      C = 1.0 / 6.0 - c / 120.0 * (1.0 - c / 42.0 * (1.0 - c / 72.0));
+      C = 1.0 / 6.0 - c * (1.0 / 120.0) * (1.0 - c * (1.0 / 42.0) * (1.0 - c * (1.0 / 72.0)));
     else
       C = (1.0 - A) / c;
     for (int k = 0; k < 3; ++k) {
@@ -328,11 +330,10 @@ Mat18x15 local_jacobian(const State& s, const Spin& sp) {
 // where Hd_i is the Hessian of g_i . beta_i in the director (local, rotated to global) and
 // Delta[w(delta)] varies |n|, e3, e2, |a_p|, a.e3 in w's formula (Delta|n| = e3.Delta n,
 // Delta e_k = W x e_k, Delta|a_p| = e1.Delta a - (a.e3) e2.W, Delta(a.e3) = e3.Delta a +
-// |a_p| e2.W). Assembled on xi = (a, b, theta_0..2, w, n) = X v as X^T S X.
-Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp) {
-  using Mat21 = Eigen::Matrix<double, 21, 21>;
+// |a_p| e2.W). Assembled on xi = (a, b, theta_0..2, w, n) = X v as X^T S X, added to the S
+// given (which holds J^T H_L J on xi: add_local_hessian).
+Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp, Mat21& S) {
   enum { kA = 0, kB = 3, kW = 15, kN = 18 };
-  Mat21 S = Mat21::Zero();
   auto blk = [&](int r, int c) { return S.block<3, 3>(r, c); };
   const Matrix3d I = Matrix3d::Identity();
   const Vector3d &e1 = s.e1, &e2 = s.e2, &e3 = s.e3, &m = ad.m;
@@ -398,6 +399,56 @@ Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp) 
   return K;
 }
 
+// J~^T H_L J~ on the first 18 variables of xi = (a, b, theta_0..2, w, ...), added to S. Each
+// local dof that is not identically zero depends on one block y_g of (a, b, theta_0..2) and on
+// w: dq_L = U_g y_g + Om w (local_jacobian's rows), so with the dofs grouped by g (a: u1, w1;
+// b: u2, v2, w2; theta_i: beta_i, drilling_i; a's group padded by a zero row to three)
+//   S_gh += U_g^T H_gh U_h,  S_gw += U_g^T (H Om)_g,  S_ww += Om^T H Om
+// (3 x 3 blocks; about a third of the dense 14 x 15 J^T H J).
+void add_local_hessian(const State& s, const Mat18& HL, Mat21& S) {
+  using Mat15x3 = Eigen::Matrix<double, 15, 3>;
+  // Local dof of each grouped row (the padding row reads dof 0 and is multiplied by zero).
+  static constexpr int kIdx[15] = {2, 9, 0, 4, 5, 12, 7, 8, 15, 10, 11, 16, 13, 14, 17};
+  Eigen::Matrix<double, 15, 15> Hp;
+  for (int c = 0; c < 15; ++c)
+    for (int r = 0; r < 15; ++r) Hp(r, c) = HL(kIdx[r], kIdx[c]);
+  Mat15x3 U, Om;
+  U.row(0) = s.e1.transpose();
+  U.row(1) = s.e3.transpose();
+  U.row(2).setZero();
+  Om.row(0) = s.e1.cross(s.a).transpose();
+  Om.row(1) = s.e3.cross(s.a).transpose();
+  Om.row(2).setZero();
+  U.row(3) = s.e1.transpose();
+  U.row(4) = s.e2.transpose();
+  U.row(5) = s.e3.transpose();
+  Om.row(3) = s.e1.cross(s.b).transpose();
+  Om.row(4) = s.e2.cross(s.b).transpose();
+  Om.row(5) = s.e3.cross(s.b).transpose();
+  for (int i = 0; i < 3; ++i) {
+    const int o = 6 + 3 * i;
+    const Eigen::Matrix<double, 2, 3> Jb = s.beta_jacobian(i) * s.director_rows(i);
+    const Vector3d td = 0.5 * (s.nd[i].r[0].cross(s.e2) - s.nd[i].r[1].cross(s.e1));
+    U.middleRows<2>(o) = Jb;
+    U.row(o + 2) = td.transpose();
+    Om.middleRows<2>(o) = -Jb;
+    Om.row(o + 2) = -td.transpose();
+  }
+  Eigen::Matrix<double, 15, 15> HU;
+  for (int h = 0; h < 5; ++h)
+    HU.middleCols<3>(3 * h).noalias() = Hp.middleCols<3>(3 * h).lazyProduct(U.middleRows<3>(3 * h));
+  const Mat15x3 HO = Hp.lazyProduct(Om);
+  for (int g = 0; g < 5; ++g) {
+    const auto Ug = U.middleRows<3>(3 * g).transpose();
+    for (int h = 0; h < 5; ++h)
+      S.block<3, 3>(3 * g, 3 * h).noalias() += Ug.lazyProduct(HU.block<3, 3>(3 * g, 3 * h));
+    const Matrix3d Sgw = Ug.lazyProduct(HO.middleRows<3>(3 * g));
+    S.block<3, 3>(3 * g, 15) += Sgw;
+    S.block<3, 3>(15, 3 * g) += Sgw.transpose();
+  }
+  S.block<3, 3>(15, 15).noalias() += Om.transpose().lazyProduct(HO);
+}
+
 // K = M^T (J~^T H_L J~ + Ks) M + blockdiag_i sum_k wbar_ik . d2(R_i E_k)/dpsi_i^2, with
 // wbar the total adjoints of the triad vectors (the director's includes the frame's nbar).
 void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K) {
@@ -407,19 +458,9 @@ void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K)
   const Adjoint ad(s, gL);
   ad.force(s, fe.data());
   const Spin sp(s);
-  const Mat18x15 J = local_jacobian(s, sp);
-  // J^T H_L J on the 14 local dofs that are not identically zero (u0, v0, v1, w0 are zero by
-  // the choice of origin and e_1).
-  static constexpr int kRows[14] = {2, 4, 5, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17};
-  Eigen::Matrix<double, 14, 15> Jr;
-  Eigen::Matrix<double, 14, 14> Hr;
-  for (int k = 0; k < 14; ++k) {
-    Jr.row(k) = J.row(kRows[k]);
-    for (int l = 0; l < 14; ++l) Hr(l, k) = HL(kRows[l], kRows[k]);
-  }
-  const Eigen::Matrix<double, 14, 15> HJ = Hr.lazyProduct(Jr);
-  Mat15 Kv = frame_second_variation(s, ad, sp);
-  Kv.noalias() += Jr.transpose().lazyProduct(HJ);
+  Mat21 S = Mat21::Zero();
+  add_local_hessian(s, HL, S);
+  const Mat15 Kv = frame_second_variation(s, ad, sp, S);
   // K M (15 x 18): columns x0 -> -(a + b), x1 -> a, x2 -> b, psi_i -> theta_i T_i.
   Matrix3d T[3];
   for (int i = 0; i < 3; ++i) T[i] = s.nd[i].T();
@@ -437,7 +478,8 @@ void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K)
     const Vector3d w[3] = {ad.rb[i][0], ad.rb[i][1], ad.rb[i][2] + ad.nbar};
     K.block<3, 3>(6 * i + 3, 6 * i + 3) += s.nd[i].second(w);
   }
-  K = 0.5 * (K + K.transpose()).eval();
+  for (int j = 0; j < 18; ++j)
+    for (int i = 0; i < j; ++i) K(i, j) = K(j, i) = 0.5 * (K(i, j) + K(j, i));
 }
 
 }  // namespace
