@@ -85,14 +85,9 @@ LocalTriangle::LocalTriangle(const std::array<double, 3>& x, const std::array<do
     K0_.block<6, 1>(0, 15 + i) -= kd_ * omega_.transpose();
   }
 
-  const auto& rule = fem::triangle_rule(7);
-  if (int(rule.size()) != kNq) throw std::logic_error("LocalTriangle: 13-point rule expected");
-  Nb_.assign(2 * kNq * 9, 0.0);
-  Eigen::Map<Eigen::Matrix<double, 2 * kNq, 9>> N(Nb_.data());
-  for (int p = 0; p < kNq; ++p) {
-    N.block<2, 9>(2 * p, 0) = beta_matrix(rule[std::size_t(p)].a);
-    wA_[std::size_t(p)] = rule[std::size_t(p)].w * area_;
-  }
+  Km_ = K0_.block<6, 6>(0, 0);
+  Kb_ = K0_.block<9, 9>(6, 6);
+  if (fem::triangle_rule(7).size() != 13) throw std::logic_error("LocalTriangle: 13-point rule expected");
 }
 
 Eigen::Matrix<double, 2, 9> LocalTriangle::beta_matrix(const std::array<double, 3>& a) const {
@@ -128,29 +123,20 @@ Eigen::Matrix<double, 3, 9> LocalTriangle::curvature_matrix(const std::array<dou
   return B;
 }
 
-double LocalTriangle::energy(const Vec18& q, bool nonlinear) const {
-  double U = 0.5 * q.dot(K0_ * q);
-  if (!nonlinear) return U;
-  const Eigen::Map<const Eigen::Matrix<double, 2 * kNq, 9>> N(Nb_.data());
-  const Eigen::Matrix<double, 2 * kNq, 1> bs = N * q.segment<9>(6);
-  const Eigen::Vector3d em = Bm_ * q.segment<6>(0);
-  for (int p = 0; p < kNq; ++p) {
-    const double b0 = bs(2 * p), b1 = bs(2 * p + 1);
-    const Eigen::Vector3d en(0.5 * b0 * b0, 0.5 * b1 * b1, b0 * b1);
-    U += wA_[std::size_t(p)] * (em.dot(sec_.Dm * en) + 0.5 * en.dot(sec_.Dm * en));
-  }
-  return U;
-}
-
 namespace {
 
 // The 13-point rule's area coordinates a_p and edge bubbles P_pk = 4 a_pk a_p(k+1) (the same
 // for every element), padded with a 14th point of weight zero so that the point loops run
 // over an even count (two doubles per SSE register). Rows are points' values of one function.
+// Q holds the products the Hessian's moments need: a_i a_j (rows 0-5: 00 01 02 11 12 22),
+// a_i P_k (rows 6 + 3i + k), P_k P_l (rows 15-20, the pairs in the order of rows 0-5).
 struct PointTable {
   static constexpr int n = 14;
-  double a[3][n], P[3][n], w[n];
+  double a[3][n], P[3][n], w[n], Q[21][n];
 };
+constexpr int kPair[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+// Row of Q (0-5, or 15-20 for P) of the unordered pair (i, j).
+constexpr int pair_index(int i, int j) { return i <= j ? (i == 0 ? j : i + j + 1) : pair_index(j, i); }
 
 const PointTable& points() {
   static const PointTable t = [] {
@@ -165,6 +151,14 @@ const PointTable& points() {
         r.P[k][p] = 4 * a[std::size_t(k)] * a[std::size_t((k + 1) % 3)];
       }
     }
+    for (int p = 0; p < PointTable::n; ++p) {
+      for (int m = 0; m < 6; ++m) {
+        r.Q[m][p] = r.a[kPair[m][0]][p] * r.a[kPair[m][1]][p];
+        r.Q[15 + m][p] = r.P[kPair[m][0]][p] * r.P[kPair[m][1]][p];
+      }
+      for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) r.Q[6 + 3 * i + k][p] = r.a[i][p] * r.P[k][p];
+    }
     return r;
   }();
   return t;
@@ -172,45 +166,81 @@ const PointTable& points() {
 
 }  // namespace
 
-// U_N1 + U_N2 = sum_p w_p [em.Dm en_p + en_p.Dm en_p / 2], en_p = en(b_p), b_p = N_p qb.
-// With G_p = d en/d b = [b0 0; 0 b1; b1 b0] and Nf_p = Dm (em + en_p):
-//   dU/d um = Bm^T Dm sum_p w_p en_p,        dU/d qb = sum_p N_p^T (w_p G_p^T Nf_p),
-//   d2U/d um d qb = Bm^T Dm sum_p w_p G_p N_p,
-//   d2U/d qb2 = sum_p N_p^T C_p N_p,  C_p = w_p (G_p^T Dm G_p + [Nf0 Nf2; Nf2 Nf1]).
-// The rotations at the points are never formed as N_p qb from a stored stack: by beta_matrix,
-//   b_p = (a_p . bx + P_p . (C o d),  a_p . by + P_p . (S o d)),  d = H qb (3 mid-edge
-// increments), bx, by the nodal rotations, C o d = (C_k d_k), so with s_p = w_p G_p^T Nf_p
-//   dU/d bx_i = sum_p a_pi s_p0,  dU/d by_i = sum_p a_pi s_p1,
-//   dU/d qb += H^T g_d,  g_dk = C_k sum_p P_pk s_p0 + S_k sum_p P_pk s_p1
-// (the rule's a_p, P_p are shared by every element: the force reads no per-point data).
-void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, Mat18* H) const {
-  // g = K0 q by its nonzero blocks (membrane + drilling, bending; no membrane-bending block).
-  // lazyProduct: coefficient-based fixed-size products (a 9 x 9 block is above Eigen's
-  // threshold for its runtime-dispatched GEMV, which costs more than the product here).
-  g.segment<6>(0).noalias() = K0_.block<6, 6>(0, 0) * q.segment<6>(0);
-  g.segment<6>(0).noalias() += K0_.block<6, 3>(0, 15) * q.segment<3>(15);
-  g.segment<9>(6).noalias() = K0_.block<9, 9>(6, 6).lazyProduct(q.segment<9>(6));
-  g.segment<3>(15).noalias() = K0_.block<3, 6>(15, 0) * q.segment<6>(0);
-  g.segment<3>(15) += kd_ * q.segment<3>(15);
-  if (H) *H = K0_;
-  if (!nonlinear) return;
-  constexpr int n = PointTable::n;
+void LocalTriangle::point_rotations(const Vec18& q, double* B0, double* B1) const {
   const PointTable& t = points();
   const Eigen::Vector3d d = H_.lazyProduct(q.segment<9>(6));
   const double dc0 = C_[0] * d(0), dc1 = C_[1] * d(1), dc2 = C_[2] * d(2);
   const double ds0 = S_[0] * d(0), ds1 = S_[1] * d(1), ds2 = S_[2] * d(2);
   const double bx0 = q(7), bx1 = q(10), bx2 = q(13), by0 = q(8), by1 = q(11), by2 = q(14);
+  for (int p = 0; p < PointTable::n; ++p) {
+    B0[p] = t.a[0][p] * bx0 + t.a[1][p] * bx1 + t.a[2][p] * bx2 + t.P[0][p] * dc0 +
+            t.P[1][p] * dc1 + t.P[2][p] * dc2;
+    B1[p] = t.a[0][p] * by0 + t.a[1][p] * by1 + t.a[2][p] * by2 + t.P[0][p] * ds0 +
+            t.P[1][p] * ds1 + t.P[2][p] * ds2;
+  }
+}
+
+double LocalTriangle::energy(const Vec18& q, bool nonlinear) const {
+  double U = 0.5 * q.dot(K0_ * q);
+  if (!nonlinear) return U;
+  constexpr int n = PointTable::n;
+  const PointTable& t = points();
+  double B0[n], B1[n];
+  point_rotations(q, B0, B1);
+  const Eigen::Vector3d em = Bm_ * q.segment<6>(0);
+  for (int p = 0; p < n; ++p) {
+    const double b0 = B0[p], b1 = B1[p];
+    const Eigen::Vector3d en(0.5 * b0 * b0, 0.5 * b1 * b1, b0 * b1);
+    U += t.w[p] * area_ * (em.dot(sec_.Dm * en) + 0.5 * en.dot(sec_.Dm * en));
+  }
+  return U;
+}
+
+// U_N1 + U_N2 = sum_p w_p [em.Dm en_p + en_p.Dm en_p / 2], en_p = en(b_p), b_p = N_p qb.
+// With G_p = d en/d b = [b0 0; 0 b1; b1 b0] and Nf_p = Dm (em + en_p):
+//   dU/d um = Bm^T Dm sum_p w_p en_p,        dU/d qb = sum_p N_p^T (w_p G_p^T Nf_p),
+//   d2U/d um d qb = Bm^T Dm sum_p w_p G_p N_p,
+//   d2U/d qb2 = sum_p N_p^T C_p N_p,  C_p = w_p (G_p^T Dm G_p + [Nf0 Nf2; Nf2 Nf1]).
+// N_p is never formed: by beta_matrix, N_p qb = L_p z in the 9 variables
+//   z = (bx_0..2, by_0..2, d_0..2),  d = H qb (the mid-edge increments),
+//   L_p = [a_p 0 P_p o C; 0 a_p P_p o S]   (P_pk = 4 a_pk a_p(k+1), (P o C)_k = P_k C_k),
+// so with s_p = w_p G_p^T Nf_p the gradient is
+//   dU/d bx_i = sum_p a_pi s_p0,  dU/d by_i = sum_p a_pi s_p1,  dU/d qb += H^T g_d,
+//   g_dk = C_k sum_p P_pk s_p0 + S_k sum_p P_pk s_p1,
+// and the Hessian in z, sum_p L_p^T C_p L_p, has the blocks (c = C_p's entries)
+//   (bx_i, bx_j) = sum c00 a_i a_j,  (bx, by): c01,  (by, by): c11,
+//   (bx_i, d_k) = C_k sum c00 a_i P_k + S_k sum c01 a_i P_k,  (by_i, d_k): c01, c11,
+//   (d_k, d_l) = sum P_k P_l (c00 C_k C_l + c01 (C_k S_l + S_k C_l) + c11 S_k S_l),
+// i.e. 3 x 21 moments of c against the rule's products (PointTable::Q), then mapped to qb
+// by the selection of bx, by and d = H qb. The coupling sum_p w_p G_p N_p likewise is
+// [Sa(b0) 0 C o SP(b0); 0 Sa(b1) S o SP(b1); Sa(b1) Sa(b0) C o SP(b1) + S o SP(b0)] in z,
+// Sa(b) = sum_p w_p b_p a_p, SP(b) = sum_p w_p b_p P_p. The rule's a_p, P_p, Q are shared by
+// every element: no per-point data is stored or read per element. (C_p is symmetric for
+// the symmetric Dm of an elastic section; c01 is its mean off-diagonal.)
+void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, Mat18* H) const {
+  // g = K0 q by its nonzero blocks (membrane + drilling, bending; no membrane-bending block).
+  // lazyProduct: coefficient-based fixed-size products (a 9 x 9 block is above Eigen's
+  // threshold for its runtime-dispatched GEMV, which costs more than the product here).
+  const double tsum = q(15) + q(16) + q(17);
+  const double om = omega_.dot(q.segment<6>(0));
+  g.segment<6>(0).noalias() = Km_.lazyProduct(q.segment<6>(0));
+  g.segment<6>(0) -= (kd_ * tsum) * omega_.transpose();
+  g.segment<9>(6).noalias() = Kb_.lazyProduct(q.segment<9>(6));
+  for (int i = 0; i < 3; ++i) g(15 + i) = kd_ * (q(15 + i) - om);
+  if (H) *H = K0_;
+  if (!nonlinear) return;
+  constexpr int n = PointTable::n;
+  const PointTable& t = points();
+  alignas(16) double B0[n], B1[n], s0[n], s1[n];
+  point_rotations(q, B0, B1);
   const Eigen::Vector3d em = Bm_ * q.segment<6>(0);
   const Eigen::Matrix3d& Dm = sec_.Dm;
   const double D00 = Dm(0, 0), D01 = Dm(0, 1), D02 = Dm(0, 2), D10 = Dm(1, 0), D11 = Dm(1, 1),
                D12 = Dm(1, 2), D20 = Dm(2, 0), D21 = Dm(2, 1), D22 = Dm(2, 2);
-  alignas(16) double B0[n], B1[n], F0[n], F1[n], F2[n], s0[n], s1[n];
+  alignas(16) double c00[n], c01[n], c11[n], wb0[n], wb1[n];
   double es0 = 0.0, es1 = 0.0, es2 = 0.0;
   for (int p = 0; p < n; ++p) {
-    const double b0 = t.a[0][p] * bx0 + t.a[1][p] * bx1 + t.a[2][p] * bx2 + t.P[0][p] * dc0 +
-                      t.P[1][p] * dc1 + t.P[2][p] * dc2;
-    const double b1 = t.a[0][p] * by0 + t.a[1][p] * by1 + t.a[2][p] * by2 + t.P[0][p] * ds0 +
-                      t.P[1][p] * ds1 + t.P[2][p] * ds2;
+    const double b0 = B0[p], b1 = B1[p];
     const double w = t.w[p] * area_;
     const double n0 = 0.5 * b0 * b0, n1 = 0.5 * b1 * b1, n2 = b0 * b1;
     const double m0 = em(0) + n0, m1 = em(1) + n1, m2 = em(2) + n2;
@@ -222,15 +252,20 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
     es2 += w * n2;
     s0[p] = w * (b0 * f0 + b1 * f2);
     s1[p] = w * (b1 * f1 + b0 * f2);
-    B0[p] = b0;
-    B1[p] = b1;
-    F0[p] = f0;
-    F1[p] = f1;
-    F2[p] = f2;
+    // C_p = w (G^T Dm G + [f0 f2; f2 f1]).
+    const double g00 = (b0 * D00 + b1 * D20) * b0 + (b0 * D02 + b1 * D22) * b1;
+    const double g01 = (b0 * D01 + b1 * D21) * b1 + (b0 * D02 + b1 * D22) * b0;
+    const double g10 = (b1 * D10 + b0 * D20) * b0 + (b1 * D12 + b0 * D22) * b1;
+    const double g11 = (b1 * D11 + b0 * D21) * b1 + (b1 * D12 + b0 * D22) * b0;
+    c00[p] = w * (g00 + f0);
+    c01[p] = w * (0.5 * (g01 + g10) + f2);
+    c11[p] = w * (g11 + f1);
+    wb0[p] = w * b0;
+    wb1[p] = w * b1;
   }
   double ga[3][2] = {}, gp[3][2] = {};
-  for (int p = 0; p < n; ++p)
-    for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3; ++k)
+    for (int p = 0; p < n; ++p) {
       ga[k][0] += t.a[k][p] * s0[p];
       ga[k][1] += t.a[k][p] * s1[p];
       gp[k][0] += t.P[k][p] * s0[p];
@@ -244,31 +279,73 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
     g(8 + 3 * k) += ga[k][1];
   }
   g.segment<9>(6).noalias() += H_.transpose().lazyProduct(gd);
-  if (H) {
-    const Eigen::Map<const Eigen::Matrix<double, 2 * kNq, 9>> N(Nb_.data());
-    Eigen::Matrix<double, 2 * kNq, 3> W = Eigen::Matrix<double, 2 * kNq, 3>::Zero();  // rows of sum_p w_p G_p N_p = W^T N
-    Eigen::Matrix<double, 2 * kNq, 9> CN;  // blockdiag(C_p) N
-    for (int p = 0; p < kNq; ++p) {
-      const double b0 = B0[p], b1 = B1[p], w = wA_[std::size_t(p)];
-      W(2 * p, 0) = w * b0;
-      W(2 * p + 1, 1) = w * b1;
-      W(2 * p, 2) = w * b1;
-      W(2 * p + 1, 2) = w * b0;
-      Eigen::Matrix<double, 3, 2> G;
-      G << b0, 0, 0, b1, b1, b0;
-      Eigen::Matrix2d C = G.transpose() * Dm * G;
-      C(0, 0) += F0[p];
-      C(1, 1) += F1[p];
-      C(0, 1) += F2[p];
-      C(1, 0) += F2[p];
-      CN.block<2, 9>(2 * p, 0).noalias() = (w * C) * N.block<2, 9>(2 * p, 0);
+  if (!H) return;
+  // Moments M[c][r] = sum_p c_p Q[r][p] and the coupling sums Sa, SP.
+  double M[3][21];
+  for (int r = 0; r < 21; ++r) {
+    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
+    for (int p = 0; p < n; ++p) {
+      m0 += c00[p] * t.Q[r][p];
+      m1 += c01[p] * t.Q[r][p];
+      m2 += c11[p] * t.Q[r][p];
     }
-    const Eigen::Matrix<double, 3, 9> GN = W.transpose().lazyProduct(N);
-    const Eigen::Matrix<double, 6, 9> Kmb = Bm_.transpose() * (Dm * GN);
-    H->block<6, 9>(0, 6) += Kmb;
-    H->block<9, 6>(6, 0) += Kmb.transpose();
-    H->block<9, 9>(6, 6).noalias() += N.transpose().lazyProduct(CN);
+    M[0][r] = m0;
+    M[1][r] = m1;
+    M[2][r] = m2;
   }
+  double Sa0[3] = {}, Sa1[3] = {}, SP0[3] = {}, SP1[3] = {};
+  for (int k = 0; k < 3; ++k)
+    for (int p = 0; p < n; ++p) {
+      Sa0[k] += wb0[p] * t.a[k][p];
+      Sa1[k] += wb1[p] * t.a[k][p];
+      SP0[k] += wb0[p] * t.P[k][p];
+      SP1[k] += wb1[p] * t.P[k][p];
+    }
+  // Hessian in z: Hss (bx, by; 6 x 6), Hsd (6 x 3), Hdd (3 x 3).
+  Eigen::Matrix<double, 6, 6> Hss;
+  Eigen::Matrix<double, 6, 3> Hsd;
+  Eigen::Matrix3d Hdd;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      const int r = pair_index(i, j);
+      Hss(i, j) = M[0][r];
+      Hss(i, 3 + j) = Hss(3 + j, i) = M[1][r];
+      Hss(3 + i, 3 + j) = M[2][r];
+      const double Ci = C_[std::size_t(i)], Si = S_[std::size_t(i)];
+      const double Cj = C_[std::size_t(j)], Sj = S_[std::size_t(j)];
+      const int rp = 15 + r, ra = 6 + 3 * i + j;  // (P_i P_j), (a_i P_j)
+      Hdd(i, j) = Ci * Cj * M[0][rp] + (Ci * Sj + Si * Cj) * M[1][rp] + Si * Sj * M[2][rp];
+      Hsd(i, j) = Cj * M[0][ra] + Sj * M[1][ra];
+      Hsd(3 + i, j) = Cj * M[1][ra] + Sj * M[2][ra];
+    }
+  // To qb: z_s = qb(sel_s) (bx_i = qb(3i + 1), by_i = qb(3i + 2)), d = H qb.
+  static constexpr int kSel[6] = {1, 4, 7, 2, 5, 8};
+  const Eigen::Matrix<double, 6, 9> A = Hsd.lazyProduct(H_);
+  const Eigen::Matrix<double, 3, 9> Bd = Hdd.lazyProduct(H_);
+  Eigen::Matrix<double, 9, 9> Hq = H_.transpose().lazyProduct(Bd);
+  for (int a = 0; a < 6; ++a) {
+    Hq.row(kSel[a]) += A.row(a);
+    Hq.col(kSel[a]) += A.row(a).transpose();
+    for (int b = 0; b < 6; ++b) Hq(kSel[a], kSel[b]) += Hss(a, b);
+  }
+  H->block<9, 9>(6, 6) += Hq;
+  // Coupling G z (3 x 9 in z), then to qb and through Bm^T Dm.
+  Eigen::Matrix<double, 3, 9> Gq = Eigen::Matrix<double, 3, 9>::Zero();
+  Eigen::Matrix3d Gd;
+  for (int k = 0; k < 3; ++k) {
+    const double Ck = C_[std::size_t(k)], Sk = S_[std::size_t(k)];
+    Gq(0, 3 * k + 1) = Sa0[k];
+    Gq(1, 3 * k + 2) = Sa1[k];
+    Gq(2, 3 * k + 1) = Sa1[k];
+    Gq(2, 3 * k + 2) = Sa0[k];
+    Gd(0, k) = Ck * SP0[k];
+    Gd(1, k) = Sk * SP1[k];
+    Gd(2, k) = Ck * SP1[k] + Sk * SP0[k];
+  }
+  Gq.noalias() += Gd.lazyProduct(H_);
+  const Eigen::Matrix<double, 6, 9> Kmb = Bm_.transpose() * (Dm * Gq);
+  H->block<6, 9>(0, 6) += Kmb;
+  H->block<9, 6>(6, 0) += Kmb.transpose();
 }
 
 }  // namespace dela::plate

@@ -35,7 +35,6 @@
 
 #include <Eigen/Dense>
 #include <array>
-#include <vector>
 
 #include "plate_fe/material.hpp"
 
@@ -67,23 +66,26 @@ class LocalTriangle {
   const Eigen::Matrix<double, 3, 6>& membrane_matrix() const { return Bm_; }
 
  private:
+  // The rotations (b0, b1) at the n = 14 points of the padded 13-point rule (PointTable in
+  // local_triangle.cpp), from d = H q_b and the rule's shared area coordinates and bubbles.
+  void point_rotations(const Vec18& q, double* b0, double* b1) const;
+
+  // Members the force reads first and together (a few cache lines per element), the
+  // linear stiffness by its nonzero blocks: membrane (with the drilling penalty's omega
+  // part) Km = K0[0:6, 0:6] and bending Kb = K0[6:15, 6:15]; the drilling couplings are
+  // -kd omega (K0[15 + i, 0:6]) and kd on the diagonal.
   double area_ = 0.0;
-  std::array<double, 3> Nx_{}, Ny_{};      // gradients of the linear shape functions
-  std::array<double, 3> C_{}, S_{}, L_{};  // edge k = (k, k+1): tangent and length
-  PlateSection sec_;
   double kd_ = 0.0;
+  std::array<double, 3> C_{}, S_{};        // edge k = (k, k+1): unit tangent
+  PlateSection sec_;
   Eigen::Matrix<double, 3, 6> Bm_;
   Eigen::Matrix<double, 1, 6> omega_;
   Eigen::Matrix<double, 3, 9> H_;  // dbeta = H q_b
+  Eigen::Matrix<double, 6, 6> Km_;
+  Eigen::Matrix<double, 9, 9> Kb_;
+  std::array<double, 3> Nx_{}, Ny_{}, L_{};  // shape-function gradients; edge lengths
   Eigen::Matrix<double, 2, 9> Bs_;
   Mat18 K0_;
-  // Quadrature data of the nonlinear membrane terms (13-point degree-7 rule): the rotation
-  // matrices of the 13 points stacked, rows (2p, 2p + 1) = beta_matrix at point p, so that
-  // the rotations at every point are one 26 x 9 product and the gradient one transposed
-  // product (column-major, kNq x 9 doubles; on the heap once, at construction).
-  static constexpr int kNq = 13;
-  std::vector<double> Nb_;
-  std::array<double, kNq> wA_{};
 };
 
 }  // namespace dela::plate
