@@ -385,17 +385,34 @@ Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp, 
   // T4 = (s/apn) (e3 x m).W
   blk(kA, kW) -= (1.0 / apn) * e2 * e3xm.transpose();
   blk(kN, kW) -= -(ae3 / (apn * nn)) * e2 * e3xm.transpose();
-  // X = [I15; W; N]: Ks = S_vv + S_vx X2 + X2^T (S_xv + S_xx X2).
-  Eigen::Matrix<double, 6, 15> X2;
-  X2.topRows<3>() = sp.W;
-  X2.bottomRows<3>() = sp.N;
-  // (X2's b columns are zero: w and delta n do not depend on b.)
-  Eigen::Matrix<double, 21, 15> Y = S.leftCols<15>();
-  Y.leftCols<3>().noalias() += S.rightCols<6>().lazyProduct(X2.leftCols<3>());
-  Y.rightCols<9>().noalias() += S.rightCols<6>().lazyProduct(X2.rightCols<9>());
-  Mat15 K = Y.topRows<15>();
-  K.topRows<3>().noalias() += X2.leftCols<3>().transpose().lazyProduct(Y.bottomRows<6>());
-  K.bottomRows<9>().noalias() += X2.rightCols<9>().transpose().lazyProduct(Y.bottomRows<6>());
+  // X^T S X by eliminating w = Wa delta a + On delta n (Wa = e3 e2^T/|a_p|), then
+  // delta n = sum_i N_i theta_i (N_i = -[d_i]x), in 3 x 3 blocks of S (a, b, theta_0..2, w,
+  // n), in place: S R, then R^T (S R), for each elimination.
+  auto B = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };
+  enum { bA = 0, bW = 5, bN = 6 };
+  const Matrix3d Wa = sp.W.block<3, 3>(0, 0);
+  for (int P = 0; P < 7; ++P) {
+    const Matrix3d SPw = B(P, bW);
+    B(P, bA).noalias() += SPw.lazyProduct(Wa);
+    B(P, bN).noalias() += SPw.lazyProduct(sp.On);
+  }
+  const Matrix3d WaT = Wa.transpose(), OnT = sp.On.transpose();
+  for (int Q : {0, 1, 2, 3, 4, 6}) {
+    const Matrix3d SwQ = B(bW, Q);
+    B(bA, Q).noalias() += WaT.lazyProduct(SwQ);
+    B(bN, Q).noalias() += OnT.lazyProduct(SwQ);
+  }
+  Matrix3d Ni[3];
+  for (int i = 0; i < 3; ++i) Ni[i] = sp.N.block<3, 3>(0, 6 + 3 * i);
+  for (int P : {0, 1, 2, 3, 4, 6}) {
+    const Matrix3d SPn = B(P, bN);
+    for (int i = 0; i < 3; ++i) B(P, 2 + i).noalias() += SPn.lazyProduct(Ni[i]);
+  }
+  for (int i = 0; i < 3; ++i) {
+    const Matrix3d NiT = Ni[i].transpose();
+    for (int Q = 0; Q < 5; ++Q) B(2 + i, Q).noalias() += NiT.lazyProduct(B(bN, Q));
+  }
+  const Mat15 K = S.topLeftCorner<15, 15>();
   return K;
 }
 

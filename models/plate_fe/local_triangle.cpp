@@ -227,7 +227,16 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
   g.segment<6>(0) -= (kd_ * tsum) * omega_.transpose();
   g.segment<9>(6).noalias() = Kb_.lazyProduct(q.segment<9>(6));
   for (int i = 0; i < 3; ++i) g(15 + i) = kd_ * (q(15 + i) - om);
-  if (H) *H = K0_;
+  if (H) {  // K0 from its blocks (the 18 x 18 copy would read 2.6 kB per element)
+    H->setZero();
+    H->block<6, 6>(0, 0) = Km_;
+    H->block<9, 9>(6, 6) = Kb_;
+    for (int i = 0; i < 3; ++i) {
+      H->block<6, 1>(0, 15 + i) = -kd_ * omega_.transpose();
+      H->block<1, 6>(15 + i, 0) = -kd_ * omega_;
+      (*H)(15 + i, 15 + i) = kd_;
+    }
+  }
   if (!nonlinear) return;
   constexpr int n = PointTable::n;
   const PointTable& t = points();
