@@ -69,25 +69,42 @@ LocalTriangle::LocalTriangle(const std::array<double, 3>& x, const std::array<do
   H_ = Ad.inverse() * Aq;
   Bs_ = Gam * H_;
 
-  K0_.setZero();
-  K0_.block<6, 6>(0, 0) = area_ * Bm_.transpose() * sec.Dm * Bm_;
+  Mat18 K0 = Mat18::Zero();  // assembled here, stored by its blocks
+  K0.block<6, 6>(0, 0) = area_ * Bm_.transpose() * sec.Dm * Bm_;
   Eigen::Matrix<double, 9, 9> Kb = area_ * Bs_.transpose() * sec.Ds * Bs_;
   for (const auto& qp : fem::triangle_rule(2)) {
     const auto Bk = curvature_matrix(qp.a);
     Kb += qp.w * area_ * Bk.transpose() * sec.Db * Bk;
   }
-  K0_.block<9, 9>(6, 6) = Kb;
+  K0.block<9, 9>(6, 6) = Kb;
   // Drilling penalty: sum_i kd (t_i - omega)^2 / 2.
-  K0_.block<6, 6>(0, 0) += 3.0 * kd_ * omega_.transpose() * omega_;
+  K0.block<6, 6>(0, 0) += 3.0 * kd_ * omega_.transpose() * omega_;
   for (int i = 0; i < 3; ++i) {
-    K0_(15 + i, 15 + i) += kd_;
-    K0_.block<1, 6>(15 + i, 0) -= kd_ * omega_;
-    K0_.block<6, 1>(0, 15 + i) -= kd_ * omega_.transpose();
+    K0(15 + i, 15 + i) += kd_;
+    K0.block<1, 6>(15 + i, 0) -= kd_ * omega_;
+    K0.block<6, 1>(0, 15 + i) -= kd_ * omega_.transpose();
   }
 
-  Km_ = K0_.block<6, 6>(0, 0);
-  Kb_ = K0_.block<9, 9>(6, 6);
+  Km_ = K0.block<6, 6>(0, 0);
+  Kb_ = K0.block<9, 9>(6, 6);
   if (fem::triangle_rule(7).size() != 13) throw std::logic_error("LocalTriangle: 13-point rule expected");
+}
+
+void LocalTriangle::fill_linear(Mat18& K) const {
+  K.setZero();
+  K.block<6, 6>(0, 0) = Km_;
+  K.block<9, 9>(6, 6) = Kb_;
+  for (int i = 0; i < 3; ++i) {
+    K.block<6, 1>(0, 15 + i) = -kd_ * omega_.transpose();
+    K.block<1, 6>(15 + i, 0) = -kd_ * omega_;
+    K(15 + i, 15 + i) = kd_;
+  }
+}
+
+Mat18 LocalTriangle::linear_stiffness() const {
+  Mat18 K;
+  fill_linear(K);
+  return K;
 }
 
 Eigen::Matrix<double, 2, 9> LocalTriangle::beta_matrix(const std::array<double, 3>& a) const {
@@ -181,7 +198,7 @@ void LocalTriangle::point_rotations(const Vec18& q, double* B0, double* B1) cons
 }
 
 double LocalTriangle::energy(const Vec18& q, bool nonlinear) const {
-  double U = 0.5 * q.dot(K0_ * q);
+  double U = 0.5 * q.dot(linear_stiffness() * q);
   if (!nonlinear) return U;
   constexpr int n = PointTable::n;
   const PointTable& t = points();
@@ -227,16 +244,7 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
   g.segment<6>(0) -= (kd_ * tsum) * omega_.transpose();
   g.segment<9>(6).noalias() = Kb_.lazyProduct(q.segment<9>(6));
   for (int i = 0; i < 3; ++i) g(15 + i) = kd_ * (q(15 + i) - om);
-  if (H) {  // K0 from its blocks (the 18 x 18 copy would read 2.6 kB per element)
-    H->setZero();
-    H->block<6, 6>(0, 0) = Km_;
-    H->block<9, 9>(6, 6) = Kb_;
-    for (int i = 0; i < 3; ++i) {
-      H->block<6, 1>(0, 15 + i) = -kd_ * omega_.transpose();
-      H->block<1, 6>(15 + i, 0) = -kd_ * omega_;
-      (*H)(15 + i, 15 + i) = kd_;
-    }
-  }
+  if (H) fill_linear(*H);
   if (!nonlinear) return;
   constexpr int n = PointTable::n;
   const PointTable& t = points();

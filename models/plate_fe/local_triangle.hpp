@@ -51,8 +51,8 @@ class LocalTriangle {
                 const PlateSection& section, double drilling_alpha);
 
   double area() const { return area_; }
-  // Linear stiffness (U_m + U_b + U_s + U_d), 18 x 18.
-  const Mat18& linear_stiffness() const { return K0_; }
+  // Linear stiffness (U_m + U_b + U_s + U_d), 18 x 18, formed from its stored nonzero blocks.
+  Mat18 linear_stiffness() const;
   // Energy, gradient and Hessian of U at qL; `nonlinear` adds U_N1 + U_N2.
   double energy(const Vec18& qL, bool nonlinear) const;
   void gradient_hessian(const Vec18& qL, bool nonlinear, Vec18& g, Mat18* H) const;
@@ -69,11 +69,13 @@ class LocalTriangle {
   // The rotations (b0, b1) at the n = 14 points of the padded 13-point rule (PointTable in
   // local_triangle.cpp), from d = H q_b and the rule's shared area coordinates and bubbles.
   void point_rotations(const Vec18& q, double* b0, double* b1) const;
+  void fill_linear(Mat18& K) const;  // K = K0
 
-  // Members the force reads first and together (a few cache lines per element), the
-  // linear stiffness by its nonzero blocks: membrane (with the drilling penalty's omega
-  // part) Km = K0[0:6, 0:6] and bending Kb = K0[6:15, 6:15]; the drilling couplings are
-  // -kd omega (K0[15 + i, 0:6]) and kd on the diagonal.
+  // The linear stiffness K0 is stored by its nonzero blocks only (the force reads every
+  // member below except Nx, Ny, L, Bs: about 1.5 kB per element, where the 18 x 18 K0 alone
+  // was 2.6 kB): membrane (with the drilling penalty's omega part) Km = K0[0:6, 0:6],
+  // bending Kb = K0[6:15, 6:15]; the drilling couplings -kd omega (K0[15 + i, 0:6]) and kd
+  // on the diagonal.
   double area_ = 0.0;
   double kd_ = 0.0;
   std::array<double, 3> C_{}, S_{};        // edge k = (k, k+1): unit tangent
@@ -85,7 +87,6 @@ class LocalTriangle {
   Eigen::Matrix<double, 9, 9> Kb_;
   std::array<double, 3> Nx_{}, Ny_{}, L_{};  // shape-function gradients; edge lengths
   Eigen::Matrix<double, 2, 9> Bs_;
-  Mat18 K0_;
 };
 
 }  // namespace dela::plate
