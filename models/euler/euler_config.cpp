@@ -27,7 +27,7 @@ struct EulerOptions {
   MassKind mass = MassKind::lumped;
   int mass_sweeps = 3;
   double kappa2 = 0.5, kappa4 = 1.0 / 64.0;
-  int threads = 0;
+  int threads = 1;
   std::string motion = "none";
   std::vector<double> motion_velocity, pitch_center;
   double pitch_theta0_deg = 0.0, pitch_amplitude_deg = 0.0, motion_omega = 1.0, deform_amplitude = 0.0;
@@ -52,7 +52,7 @@ struct EulerOptions {
         .integer("mass_sweeps", &O::mass_sweeps, "Jacobi sweeps of the consistent mass solve", Range::at_least(1))
         .real("kappa2", &O::kappa2, "Jameson-Mavriplis 2nd-difference coefficient (pressure switch)", Range::non_negative())
         .real("kappa4", &O::kappa4, "Jameson-Mavriplis 4th-difference (biharmonic) coefficient", Range::non_negative())
-        .integer("threads", &O::threads, "OpenMP threads in the edge/element loops (0: OMP default)", Range::at_least(0))
+        .integer("threads", &O::threads, "OpenMP threads in the edge/element loops (default 1; 0: the OpenMP default, OMP_NUM_THREADS or all cores; more than 1 on a loaded machine wants OMP_WAIT_POLICY=passive)", Range::at_least(0))
         .choice("motion", &O::motion, {"none", "translation", "pitch", "deformation", "pitch_deformation"},
                 "prescribed mesh motion")
         .reals("motion_velocity", &O::motion_velocity, "translation velocity (dim values)")

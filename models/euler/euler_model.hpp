@@ -65,7 +65,7 @@ struct EulerSetup {
   MotionSpec motion;                            // kind = none: fixed mesh
   FieldFunction initial;                        // null: freestream
   FieldFunction exact;                          // optional: rho_l2_error in the summary
-  int threads = 0;                              // OpenMP threads, 0: default
+  int threads = 1;                              // OpenMP threads (0: the OpenMP default)
   // Force coefficients: reference area (2-D: length), length, moment centre, and the flow
   // direction (angle of attack) that defines lift and drag.
   double ref_area = 1.0, ref_length = 1.0, alpha = 0.0;
@@ -170,6 +170,7 @@ class EulerModel : public Model {
   std::vector<double> fn0_;
   struct Work {
     std::vector<double> x, v, Ud, W, p, q, c, G, Fe, De, D, L, nu, lam, bslot, fn, vdot, tmp;
+    std::vector<double> c2, s4;  // dissipation coefficients per edge and per dof
     fem::CellGeometry cg;
     fem::EdgeGeometry eg;
   };

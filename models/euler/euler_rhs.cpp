@@ -13,6 +13,7 @@
 #endif
 
 #include "core/errors.hpp"
+#include "euler/dissipation.hpp"
 #include "euler/euler_model.hpp"
 #include "euler/gas.hpp"
 
@@ -31,17 +32,6 @@ struct PhaseClock {
     t0 = t1;
   }
 };
-
-// s_k += sum over the edges q of node i of sign_q E[edge_q * nv + k]: the edge-to-node gather,
-// always in the node's CSR order, so the sum does not depend on the thread count.
-template <int nv>
-inline void gather_edges(const fem::EdgeGraph& g, const std::vector<double>& E, long i, double* s) {
-  for (int q = g.node_ptr[std::size_t(i)]; q < g.node_ptr[std::size_t(i) + 1]; ++q) {
-    const double sg = g.node_sign[std::size_t(q)];
-    const double* Ee = &E[std::size_t(g.node_edge[std::size_t(q)] * nv)];
-    for (int k = 0; k < nv; ++k) s[k] += sg * Ee[k];
-  }
-}
 
 }  // namespace
 
@@ -174,40 +164,12 @@ void EulerModel::rhs_impl(double t, std::span<const double> y, std::span<double>
   // --- dissipation (the freezable part) --------------------------------------------------
   const bool dissipate = setup_.kappa2 > 0 || setup_.kappa4 > 0;
   if (dissipate && (mode != FreezeMode::reuse || !frozen_valid_)) {
-    w.nu.resize(std::size_t(nd));
-    w.L.resize(std::size_t(nd * nv));
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < nd; ++i) {
-      double num = 0.0, den = 0.0, L[nv] = {};
-      const double* Wi = &w.W[std::size_t(i * nv)];
-      for (int q = graph_.node_ptr[std::size_t(i)]; q < graph_.node_ptr[std::size_t(i) + 1]; ++q) {
-        const long j = graph_.node_nbr[std::size_t(q)];
-        num += w.p[std::size_t(j)] - w.p[std::size_t(i)];
-        den += w.p[std::size_t(j)] + w.p[std::size_t(i)];
-        const double* Wj = &w.W[std::size_t(j * nv)];
-        for (int k = 0; k < nv; ++k) L[k] += Wj[k] - Wi[k];
-      }
-      w.nu[std::size_t(i)] = std::abs(num) / den;
-      // At a boundary dof the neighbours lie on one side: there L_i = O(h dW/dn), not O(h^2),
-      // and the 4th-difference flux would be an O(1) error of that node's equation (first
-      // order globally, README). L = 0 there keeps the dissipation O(h^3) per edge.
-      const bool boundary = graph_.bdof_index[std::size_t(i)] >= 0;
-      for (int k = 0; k < nv; ++k) w.L[std::size_t(i * nv + k)] = boundary ? 0.0 : L[k];
-    }
+    // euler/dissipation.hpp: the node coefficient s keeps the 4th difference symmetric
+    // negative semi-definite with the boundary projection of L.
+    undivided_laplacian<nv>(graph_, w.W, w.p, w.L, w.nu);
     edge_spectral_radius<D>(w.q, w.c, *eg, w.lam);
-    w.De.resize(std::size_t(ne * nv));
-    const double k2 = setup_.kappa2, k4 = setup_.kappa4;
-#pragma omp parallel for schedule(static)
-    for (long e = 0; e < ne; ++e) {
-      const auto [a, b] = graph_.edges[std::size_t(e)];
-      const double e2 = k2 * std::max(w.nu[std::size_t(a)], w.nu[std::size_t(b)]);
-      const double e4 = std::max(0.0, k4 - e2);
-      const double lam = w.lam[std::size_t(e)];
-      for (int k = 0; k < nv; ++k)
-        w.De[std::size_t(e * nv + k)] =
-            lam * (e2 * (w.W[std::size_t(b * nv + k)] - w.W[std::size_t(a * nv + k)]) -
-                   e4 * (w.L[std::size_t(b * nv + k)] - w.L[std::size_t(a * nv + k)]));
-    }
+    dissipation_coefficients(graph_, w.nu, w.lam, setup_.kappa2, setup_.kappa4, w.c2, w.s4);
+    dissipation_fluxes<nv>(graph_, w.W, w.L, w.c2, w.s4, w.De);
     frozen_.resize(std::size_t(nd * nv));
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nd; ++i) {

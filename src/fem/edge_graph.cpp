@@ -103,6 +103,18 @@ EdgeGraph build_edge_graph(const SimplexMesh& m) {
   std::vector<int> fowner(fdof.size());
   for (std::size_t s = 0; s < fdof.size(); ++s) fowner[s] = g.bdof_index[std::size_t(fdof[s])];
   csr(g.bdofs.size(), fowner, g.bdof_ptr, g.bdof_corner);
+
+  // Edges of boundary faces (the surface graph).
+  g.surface_edge.assign(ne, 0);
+  for (std::size_t f = 0; f < nf; ++f)
+    for (int a = 0; a < m.dim; ++a)
+      for (int b = a + 1; b < m.dim; ++b) {
+        const int i = fdof[f * std::size_t(m.dim) + std::size_t(a)], j = fdof[f * std::size_t(m.dim) + std::size_t(b)];
+        if (i == j) continue;
+        const std::array<int, 2> key{std::min(i, j), std::max(i, j)};
+        const auto e = std::lower_bound(g.edges.begin(), g.edges.end(), key) - g.edges.begin();
+        g.surface_edge[std::size_t(e)] = 1;
+      }
   return g;
 }
 

@@ -44,6 +44,8 @@ struct EdgeGraph {
   std::vector<int> bdofs, bdof_ptr, bdof_corner;
   // Position of each dof in bdofs, -1 if interior.
   std::vector<int> bdof_index;
+  // 1 for the edges of boundary faces (both ends on the boundary, along the surface), else 0.
+  std::vector<unsigned char> surface_edge;
 
   std::size_t num_edges() const { return edges.size(); }
 };

@@ -1,0 +1,134 @@
+// Linear stability of the artificial dissipation (euler/dissipation.hpp): the operator
+// W -> D(W) for one scalar component with frozen coefficients, assembled column by column
+// from the model's own kernels on a jittered 3-D box with boundary faces on all sides.
+// A damping dissipation needs M⁻¹A with eigenvalues of non-positive real part (M the lumped
+// mass) and, for a monotone energy W·MW, a negative semi-definite symmetric part of A.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "euler/dissipation.hpp"
+#include "fem/p1_geometry.hpp"
+#include "fem/simplex_box.hpp"
+
+namespace dela::euler {
+namespace {
+
+struct Box {
+  fem::SimplexMesh mesh;
+  fem::EdgeGraph graph;
+  fem::EdgeGeometry eg;
+  std::vector<double> c2, c4, s;  // frozen coefficients: c2, c4 per edge, s per dof
+};
+
+// Coefficients λ_e r_e with λ_e = |η_e| (the geometric part of the spectral radius) and r_e
+// random in [0.05, 1] (a varying flow speed and pressure switch).
+Box box(double c2_scale) {
+  fem::BoxSpec b;
+  b.dim = 3;
+  b.n = {4, 4, 4};
+  b.lo = {0, 0, 0};
+  b.hi = {1, 1, 1};
+  b.jitter = 0.25;
+  Box B;
+  B.mesh = fem::box_mesh(b);
+  B.graph = fem::build_edge_graph(B.mesh);
+  fem::CellGeometry cg;
+  fem::cell_geometry(B.mesh, B.mesh.x, cg);
+  fem::edge_geometry(B.mesh, B.graph, cg, B.eg, true);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.05, 1.0);
+  const std::size_t ne = B.graph.num_edges();
+  B.c2.resize(ne);
+  B.c4.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e) {
+    B.c4[e] = B.eg.eta_norm[e] * u(rng);
+    B.c2[e] = c2_scale * B.eg.eta_norm[e] * u(rng);
+  }
+  // s_i as dissipation_coefficients forms it: the mean c4 of the dof's edges.
+  B.s.assign(std::size_t(B.graph.num_dofs), 0.0);
+  for (int i = 0; i < B.graph.num_dofs; ++i) {
+    const int q0 = B.graph.node_ptr[std::size_t(i)], q1 = B.graph.node_ptr[std::size_t(i) + 1];
+    for (int q = q0; q < q1; ++q) B.s[std::size_t(i)] += B.c4[std::size_t(B.graph.node_edge[std::size_t(q)])];
+    B.s[std::size_t(i)] /= (q1 - q0);
+  }
+  return B;
+}
+
+// A_ij = D_i(e_j), with D from the model's kernels (or, `edge_form`, the session-5 fourth
+// difference c4_ab (L_b − L_a) with the same boundary projection, kept here as the contrast).
+Eigen::MatrixXd assemble(const Box& B, bool edge_form) {
+  const int n = B.graph.num_dofs;
+  const std::size_t ne = B.graph.num_edges();
+  Eigen::MatrixXd A(n, n);
+  std::vector<double> W(static_cast<std::size_t>(n)), p(static_cast<std::size_t>(n), 1.0), L, nu, De;
+  for (int j = 0; j < n; ++j) {
+    std::fill(W.begin(), W.end(), 0.0);
+    W[std::size_t(j)] = 1.0;
+    undivided_laplacian<1>(B.graph, W, p, L, nu);
+    if (edge_form) {
+      for (int i = 0; i < n; ++i) {  // session 5: the full L at interior dofs, 0 at boundary dofs
+        double Li = 0.0;
+        for (int q = B.graph.node_ptr[std::size_t(i)]; q < B.graph.node_ptr[std::size_t(i) + 1]; ++q)
+          Li += W[std::size_t(B.graph.node_nbr[std::size_t(q)])] - W[std::size_t(i)];
+        L[std::size_t(i)] = B.graph.bdof_index[std::size_t(i)] >= 0 ? 0.0 : Li;
+      }
+      De.assign(ne, 0.0);
+      for (std::size_t e = 0; e < ne; ++e) {
+        const auto [a, b] = B.graph.edges[e];
+        De[e] = B.c2[e] * (W[std::size_t(b)] - W[std::size_t(a)]) - B.c4[e] * (L[std::size_t(b)] - L[std::size_t(a)]);
+      }
+    } else {
+      dissipation_fluxes<1>(B.graph, W, L, B.c2, B.s, De);
+    }
+    for (int i = 0; i < n; ++i) {
+      double d = 0.0;
+      gather_edges<1>(B.graph, De, i, &d);
+      A(i, j) = d;
+    }
+  }
+  return A;
+}
+
+double max_real_eigenvalue_over_mass(const Box& B, const Eigen::MatrixXd& A) {
+  Eigen::MatrixXd MA = A;
+  for (int i = 0; i < A.rows(); ++i) MA.row(i) /= B.eg.lumped[std::size_t(i)];
+  const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(MA, false).eigenvalues();
+  return ev.real().maxCoeff();
+}
+
+double max_symmetric_eigenvalue(const Eigen::MatrixXd& A) {
+  const Eigen::MatrixXd S = 0.5 * (A + A.transpose());
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+}
+
+TEST(Dissipation, SymmetricNegativeSemiDefiniteAndConservative) {
+  for (const double c2_scale : {0.0, 0.5}) {
+    const Box B = box(c2_scale);
+    ASSERT_GT(B.graph.bdofs.size(), 50u);  // the boundary projection is exercised
+    const Eigen::MatrixXd A = assemble(B, false);
+    const double scale = A.cwiseAbs().maxCoeff();
+    // conservative: Σ_i D_i(W) = 0 for every W
+    EXPECT_LT(A.colwise().sum().cwiseAbs().maxCoeff(), 1e-14 * scale) << "c2 scale " << c2_scale;
+    EXPECT_LT((A - A.transpose()).cwiseAbs().maxCoeff(), 1e-14 * scale) << "c2 scale " << c2_scale;
+    EXPECT_LT(max_symmetric_eigenvalue(A), 1e-12 * scale) << "c2 scale " << c2_scale;
+    // the eigenvalues scale like the operator over the mass: compare with that
+    const double mscale = scale / *std::min_element(B.eg.lumped.begin(), B.eg.lumped.end());
+    EXPECT_LT(max_real_eigenvalue_over_mass(B, A), 1e-12 * mscale) << "c2 scale " << c2_scale;
+  }
+}
+
+// The session-5 form: edge coefficients outside the projected Laplacian, −M⁻¹ K_c4 P K. The
+// M6 case diverged with it; this shows that the operator itself amplifies some modes (a
+// positive real part, not round-off), so the test above is not passed by any dissipation.
+TEST(Dissipation, EdgeCoefficientFourthDifferenceWithProjectionCanAmplify) {
+  const Box B = box(0.0);
+  const Eigen::MatrixXd A = assemble(B, true);
+  const double scale = A.cwiseAbs().maxCoeff() / *std::min_element(B.eg.lumped.begin(), B.eg.lumped.end());
+  EXPECT_GT(max_real_eigenvalue_over_mass(B, A), 1e-6 * scale);
+  EXPECT_GT(max_symmetric_eigenvalue(A), 1e-6 * A.cwiseAbs().maxCoeff());
+}
+
+}  // namespace
+}  // namespace dela::euler
