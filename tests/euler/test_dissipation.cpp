@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <cstdio>
 #include <random>
 
 #include "euler/dissipation.hpp"
@@ -119,15 +120,22 @@ TEST(Dissipation, SymmetricNegativeSemiDefiniteAndConservative) {
   }
 }
 
-// The session-5 form: edge coefficients outside the projected Laplacian, −M⁻¹ K_c4 P K. The
-// M6 case diverged with it; this shows that the operator itself amplifies some modes (a
-// positive real part, not round-off), so the test above is not passed by any dissipation.
-TEST(Dissipation, EdgeCoefficientFourthDifferenceWithProjectionCanAmplify) {
+// The session-5 form: edge coefficients outside the projected Laplacian, −K_c4 P K. Its
+// eigenvalues over the mass stay in the left half plane on this box (measured: max real part
+// 1e-14 of the scale, round-off), so the suspicion that it has growing modes is not confirmed
+// here; but its symmetric part is indefinite, so W·MW can grow (a non-normal transient), and
+// the test above is not passed by just any dissipation.
+TEST(Dissipation, EdgeCoefficientFormWithProjectionIsNotEnergyStable) {
   const Box B = box(0.0);
   const Eigen::MatrixXd A = assemble(B, true);
-  const double scale = A.cwiseAbs().maxCoeff() / *std::min_element(B.eg.lumped.begin(), B.eg.lumped.end());
-  EXPECT_GT(max_real_eigenvalue_over_mass(B, A), 1e-6 * scale);
-  EXPECT_GT(max_symmetric_eigenvalue(A), 1e-6 * A.cwiseAbs().maxCoeff());
+  const double scale = A.cwiseAbs().maxCoeff();
+  const double sym = max_symmetric_eigenvalue(A);
+  const double mscale = scale / *std::min_element(B.eg.lumped.begin(), B.eg.lumped.end());
+  const double re = max_real_eigenvalue_over_mass(B, A);
+  std::printf("session-5 form: max eig of the symmetric part %.3e (scale %.3e), max real eig of M^-1 A %.3e (scale %.3e)\n",
+              sym, scale, re, mscale);
+  EXPECT_GT(sym, 1e-3 * scale);
+  EXPECT_GT((A - A.transpose()).cwiseAbs().maxCoeff(), 1e-3 * scale);
 }
 
 }  // namespace
