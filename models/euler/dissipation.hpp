@@ -3,7 +3,7 @@
 // (nv = d + 2) and the linear-stability test (nv = 1, frozen coefficients) run the same kernels.
 //
 //   L_i  = Σ_{k∈S(i)} (W_k − W_i)        S(i): all neighbours of an interior dof; at a boundary
-//                                        dof only those along boundary-face edges (surface)
+//                                        dof those along boundary-face edges (`surface`) or none
 //   ν_i  = |Σ_k (p_k − p_i)| / Σ_k (p_k + p_i)  (pressure switch, all neighbours)
 //   c2_ab = λ_ab κ2 max(ν_a, ν_b),   s_i = (1/n_i) Σ_{e∋i} λ_e max(0, κ4 − κ2 max(ν_a, ν_b))
 //   d_ab = c2_ab (W_b − W_a) − (χ_b s_b L_b − χ_a s_a L_a)    added to a, subtracted from b
@@ -32,74 +32,92 @@
 
 namespace dela::euler {
 
-// L (masked at boundary dofs) and the pressure switch ν per dof.
-template <int nv>
-void undivided_laplacian(const fem::EdgeGraph& g, const std::vector<double>& W, const std::vector<double>& p,
-                         std::vector<double>& L, std::vector<double>& nu) {
+// The pressure switch ν per dof (all neighbours).
+inline void pressure_switch(const fem::EdgeGraph& g, const std::vector<double>& p, std::vector<double>& nu) {
   const long nd = g.num_dofs;
-  L.resize(std::size_t(nd * nv));
   nu.resize(std::size_t(nd));
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < nd; ++i) {
-    double num = 0.0, den = 0.0, Li[nv] = {};
-    const double* Wi = &W[std::size_t(i * nv)];
-    const bool boundary = g.bdof_index[std::size_t(i)] >= 0;
+    double num = 0.0, den = 0.0;
     for (int q = g.node_ptr[std::size_t(i)]; q < g.node_ptr[std::size_t(i) + 1]; ++q) {
       const long j = g.node_nbr[std::size_t(q)];
       num += p[std::size_t(j)] - p[std::size_t(i)];
       den += p[std::size_t(j)] + p[std::size_t(i)];
-      if (boundary && !g.surface_edge[std::size_t(g.node_edge[std::size_t(q)])]) continue;
-      const double* Wj = &W[std::size_t(j * nv)];
-      for (int k = 0; k < nv; ++k) Li[k] += Wj[k] - Wi[k];
     }
     nu[std::size_t(i)] = den > 0.0 ? std::abs(num) / den : 0.0;
-    for (int k = 0; k < nv; ++k) L[std::size_t(i * nv + k)] = Li[k];
   }
 }
 
-// c2 per edge and s per dof from the switch and the edge spectral radius λ.
-inline void dissipation_coefficients(const fem::EdgeGraph& g, const std::vector<double>& nu,
+// c2_e = λ_e κ2 max(ν_a, ν_b), c4_e = λ_e max(0, κ4 − κ2 max(ν_a, ν_b)) per edge and, for the
+// symmetric form, s_i = the mean c4 of the dof's edges.
+inline void dissipation_coefficients(const fem::EdgeGraph& g, bool symmetric, const std::vector<double>& nu,
                                      const std::vector<double>& lam, double kappa2, double kappa4,
-                                     std::vector<double>& c2, std::vector<double>& s) {
+                                     std::vector<double>& c2, std::vector<double>& c4, std::vector<double>& s) {
   const long ne = long(g.num_edges()), nd = g.num_dofs;
   c2.resize(std::size_t(ne));
-  s.resize(std::size_t(nd));
+  c4.resize(std::size_t(ne));
 #pragma omp parallel for schedule(static)
   for (long e = 0; e < ne; ++e) {
     const auto [a, b] = g.edges[std::size_t(e)];
-    c2[std::size_t(e)] = lam[std::size_t(e)] * kappa2 * std::max(nu[std::size_t(a)], nu[std::size_t(b)]);
+    const double e2 = kappa2 * std::max(nu[std::size_t(a)], nu[std::size_t(b)]);
+    c2[std::size_t(e)] = lam[std::size_t(e)] * e2;
+    c4[std::size_t(e)] = lam[std::size_t(e)] * std::max(0.0, kappa4 - e2);
   }
+  if (!symmetric) return;
+  s.resize(std::size_t(nd));
 #pragma omp parallel for schedule(static)
   for (long i = 0; i < nd; ++i) {
     double sum = 0.0;
     const int q0 = g.node_ptr[std::size_t(i)], q1 = g.node_ptr[std::size_t(i) + 1];
-    for (int q = q0; q < q1; ++q) {
-      const int e = g.node_edge[std::size_t(q)];
-      const auto [a, b] = g.edges[std::size_t(e)];
-      const double e2 = kappa2 * std::max(nu[std::size_t(a)], nu[std::size_t(b)]);
-      sum += lam[std::size_t(e)] * std::max(0.0, kappa4 - e2);
-    }
+    for (int q = q0; q < q1; ++q) sum += c4[std::size_t(g.node_edge[std::size_t(q)])];
     s[std::size_t(i)] = q1 > q0 ? sum / (q1 - q0) : 0.0;
   }
 }
 
-// d_e = c2_e (W_b − W_a) − (s_b L_b − s_a L_a), per edge; the caller gathers them per node.
+// Is edge e in the stencil S(i) of its end i? Interior dofs: always; boundary dofs: along the
+// surface in the symmetric form, never in the edge form.
+inline bool in_stencil(const fem::EdgeGraph& g, bool symmetric, long i, long e) {
+  return g.bdof_index[std::size_t(i)] < 0 || (symmetric && g.surface_edge[std::size_t(e)]);
+}
+
+// L_i = Σ_{k∈S(i)} (W_k − W_i).
 template <int nv>
-void dissipation_fluxes(const fem::EdgeGraph& g, const std::vector<double>& W, const std::vector<double>& L,
-                        const std::vector<double>& c2, const std::vector<double>& s, std::vector<double>& De) {
+void undivided_laplacian(const fem::EdgeGraph& g, bool symmetric, const std::vector<double>& W, std::vector<double>& L) {
+  const long nd = g.num_dofs;
+  L.resize(std::size_t(nd * nv));
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nd; ++i) {
+    double Li[nv] = {};
+    const double* Wi = &W[std::size_t(i * nv)];
+    for (int q = g.node_ptr[std::size_t(i)]; q < g.node_ptr[std::size_t(i) + 1]; ++q) {
+      if (!in_stencil(g, symmetric, i, g.node_edge[std::size_t(q)])) continue;
+      const double* Wj = &W[std::size_t(g.node_nbr[std::size_t(q)] * nv)];
+      for (int k = 0; k < nv; ++k) Li[k] += Wj[k] - Wi[k];
+    }
+    for (int k = 0; k < nv; ++k) L[std::size_t(i * nv + k)] = Li[k];
+  }
+}
+
+// d_e = c2_e (W_b − W_a) − (χ_b s_b L_b − χ_a s_a L_a) (symmetric form) or
+// c2_e (W_b − W_a) − c4_e (L_b − L_a) (edge form), per edge; the caller gathers them per node.
+template <int nv>
+void dissipation_fluxes(const fem::EdgeGraph& g, bool symmetric, const std::vector<double>& W,
+                        const std::vector<double>& L, const std::vector<double>& c2, const std::vector<double>& c4,
+                        const std::vector<double>& s, std::vector<double>& De) {
   const long ne = long(g.num_edges());
   De.resize(std::size_t(ne * nv));
 #pragma omp parallel for schedule(static)
   for (long e = 0; e < ne; ++e) {
     const auto [a, b] = g.edges[std::size_t(e)];
-    // χ: the edge is in the stencil of that end's L (interior end, or an edge along the surface)
-    const bool surf = g.surface_edge[std::size_t(e)];
-    const double ca = (surf || g.bdof_index[std::size_t(a)] < 0) ? 1.0 : 0.0;
-    const double cb = (surf || g.bdof_index[std::size_t(b)] < 0) ? 1.0 : 0.0;
-    const double ce = c2[std::size_t(e)], sa = ca * s[std::size_t(a)], sb = cb * s[std::size_t(b)];
+    const double ce = c2[std::size_t(e)];
+    double xa = c4[std::size_t(e)], xb = xa;
+    if (symmetric) {
+      xa = in_stencil(g, true, a, e) ? s[std::size_t(a)] : 0.0;
+      xb = in_stencil(g, true, b, e) ? s[std::size_t(b)] : 0.0;
+    }
     for (int k = 0; k < nv; ++k)
       De[std::size_t(e * nv + k)] = ce * (W[std::size_t(b * nv + k)] - W[std::size_t(a * nv + k)]) -
-                                    (sb * L[std::size_t(b * nv + k)] - sa * L[std::size_t(a * nv + k)]);
+                                    (xb * L[std::size_t(b * nv + k)] - xa * L[std::size_t(a * nv + k)]);
   }
 }
 

@@ -27,6 +27,7 @@ struct EulerOptions {
   MassKind mass = MassKind::lumped;
   int mass_sweeps = 3;
   double kappa2 = 0.5, kappa4 = 1.0 / 64.0;
+  bool symmetric_dissipation = false;
   int threads = 1;
   std::string motion = "none";
   std::vector<double> motion_velocity, pitch_center;
@@ -52,6 +53,8 @@ struct EulerOptions {
         .integer("mass_sweeps", &O::mass_sweeps, "Jacobi sweeps of the consistent mass solve", Range::at_least(1))
         .real("kappa2", &O::kappa2, "Jameson-Mavriplis 2nd-difference coefficient (pressure switch)", Range::non_negative())
         .real("kappa4", &O::kappa4, "Jameson-Mavriplis 4th-difference (biharmonic) coefficient", Range::non_negative())
+        .choice("dissipation", &O::symmetric_dissipation, {{"edge", false}, {"symmetric", true}},
+                "4th-difference form: edge (Jameson-Mavriplis, L = 0 at boundary dofs) or symmetric (energy-stable, along boundary surfaces)")
         .integer("threads", &O::threads, "OpenMP threads in the edge/element loops (default 1; 0: the OpenMP default, OMP_NUM_THREADS or all cores; more than 1 on a loaded machine wants OMP_WAIT_POLICY=passive)", Range::at_least(0))
         .choice("motion", &O::motion, {"none", "translation", "pitch", "deformation", "pitch_deformation"},
                 "prescribed mesh motion")
@@ -243,6 +246,7 @@ std::unique_ptr<EulerModel> make_euler_model(const Config& c) {
   s.mass_sweeps = o.mass_sweeps;
   s.kappa2 = o.kappa2;
   s.kappa4 = o.kappa4;
+  s.symmetric_dissipation = o.symmetric_dissipation;
   s.threads = o.threads;
   s.ref_area = o.ref_area;
   s.ref_length = o.ref_length;

@@ -61,6 +61,7 @@ struct EulerSetup {
   MassKind mass = MassKind::lumped;
   int mass_sweeps = 3;
   double kappa2 = 0.5, kappa4 = 1.0 / 64.0;
+  bool symmetric_dissipation = false;           // dissipation.hpp: symmetric form, else edge form
   std::map<std::string, std::string> boundary;  // mesh group -> condition name
   MotionSpec motion;                            // kind = none: fixed mesh
   FieldFunction initial;                        // null: freestream
@@ -170,7 +171,7 @@ class EulerModel : public Model {
   std::vector<double> fn0_;
   struct Work {
     std::vector<double> x, v, Ud, W, p, q, c, G, Fe, De, D, L, nu, lam, bslot, fn, vdot, tmp;
-    std::vector<double> c2, s4;  // dissipation coefficients per edge and per dof
+    std::vector<double> c2, c4, s4;  // dissipation coefficients: c2, c4 per edge, s per dof
     fem::CellGeometry cg;
     fem::EdgeGeometry eg;
   };

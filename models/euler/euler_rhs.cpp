@@ -164,12 +164,13 @@ void EulerModel::rhs_impl(double t, std::span<const double> y, std::span<double>
   // --- dissipation (the freezable part) --------------------------------------------------
   const bool dissipate = setup_.kappa2 > 0 || setup_.kappa4 > 0;
   if (dissipate && (mode != FreezeMode::reuse || !frozen_valid_)) {
-    // euler/dissipation.hpp: the node coefficient s keeps the 4th difference symmetric
-    // negative semi-definite with the boundary projection of L.
-    undivided_laplacian<nv>(graph_, w.W, w.p, w.L, w.nu);
+    // euler/dissipation.hpp: the edge form, or the symmetric (energy-stable) form.
+    pressure_switch(graph_, w.p, w.nu);
     edge_spectral_radius<D>(w.q, w.c, *eg, w.lam);
-    dissipation_coefficients(graph_, w.nu, w.lam, setup_.kappa2, setup_.kappa4, w.c2, w.s4);
-    dissipation_fluxes<nv>(graph_, w.W, w.L, w.c2, w.s4, w.De);
+    const bool sym = setup_.symmetric_dissipation;
+    dissipation_coefficients(graph_, sym, w.nu, w.lam, setup_.kappa2, setup_.kappa4, w.c2, w.c4, w.s4);
+    undivided_laplacian<nv>(graph_, sym, w.W, w.L);
+    dissipation_fluxes<nv>(graph_, sym, w.W, w.L, w.c2, w.c4, w.s4, w.De);
     frozen_.resize(std::size_t(nd * nv));
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < nd; ++i) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cstdio>
+#include <cmath>
 #include <random>
 
 #include "euler/dissipation.hpp"
@@ -47,7 +48,7 @@ Box box(double c2_scale) {
     B.c4[e] = B.eg.eta_norm[e] * u(rng);
     B.c2[e] = c2_scale * B.eg.eta_norm[e] * u(rng);
   }
-  // s_i as dissipation_coefficients forms it: the mean c4 of the dof's edges.
+  // s_i as dissipation_coefficients forms it: the mean c4 of the dof's edges
   B.s.assign(std::size_t(B.graph.num_dofs), 0.0);
   for (int i = 0; i < B.graph.num_dofs; ++i) {
     const int q0 = B.graph.node_ptr[std::size_t(i)], q1 = B.graph.node_ptr[std::size_t(i) + 1];
@@ -57,32 +58,16 @@ Box box(double c2_scale) {
   return B;
 }
 
-// A_ij = D_i(e_j), with D from the model's kernels (or, `edge_form`, the session-5 fourth
-// difference c4_ab (L_b − L_a) with the same boundary projection, kept here as the contrast).
-Eigen::MatrixXd assemble(const Box& B, bool edge_form) {
+// A_ij = D_i(e_j), from the model's kernels: the symmetric form or the edge form.
+Eigen::MatrixXd assemble(const Box& B, bool symmetric) {
   const int n = B.graph.num_dofs;
-  const std::size_t ne = B.graph.num_edges();
   Eigen::MatrixXd A(n, n);
-  std::vector<double> W(static_cast<std::size_t>(n)), p(static_cast<std::size_t>(n), 1.0), L, nu, De;
+  std::vector<double> W(static_cast<std::size_t>(n)), L, De;
   for (int j = 0; j < n; ++j) {
     std::fill(W.begin(), W.end(), 0.0);
     W[std::size_t(j)] = 1.0;
-    undivided_laplacian<1>(B.graph, W, p, L, nu);
-    if (edge_form) {
-      for (int i = 0; i < n; ++i) {  // session 5: the full L at interior dofs, 0 at boundary dofs
-        double Li = 0.0;
-        for (int q = B.graph.node_ptr[std::size_t(i)]; q < B.graph.node_ptr[std::size_t(i) + 1]; ++q)
-          Li += W[std::size_t(B.graph.node_nbr[std::size_t(q)])] - W[std::size_t(i)];
-        L[std::size_t(i)] = B.graph.bdof_index[std::size_t(i)] >= 0 ? 0.0 : Li;
-      }
-      De.assign(ne, 0.0);
-      for (std::size_t e = 0; e < ne; ++e) {
-        const auto [a, b] = B.graph.edges[e];
-        De[e] = B.c2[e] * (W[std::size_t(b)] - W[std::size_t(a)]) - B.c4[e] * (L[std::size_t(b)] - L[std::size_t(a)]);
-      }
-    } else {
-      dissipation_fluxes<1>(B.graph, W, L, B.c2, B.s, De);
-    }
+    undivided_laplacian<1>(B.graph, symmetric, W, L);
+    dissipation_fluxes<1>(B.graph, symmetric, W, L, B.c2, B.c4, B.s, De);
     for (int i = 0; i < n; ++i) {
       double d = 0.0;
       gather_edges<1>(B.graph, De, i, &d);
@@ -104,11 +89,11 @@ double max_symmetric_eigenvalue(const Eigen::MatrixXd& A) {
   return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
 }
 
-TEST(Dissipation, SymmetricNegativeSemiDefiniteAndConservative) {
+TEST(Dissipation, SymmetricFormIsNegativeSemiDefiniteAndConservative) {
   for (const double c2_scale : {0.0, 0.5}) {
     const Box B = box(c2_scale);
-    ASSERT_GT(B.graph.bdofs.size(), 50u);  // the boundary projection is exercised
-    const Eigen::MatrixXd A = assemble(B, false);
+    ASSERT_GT(B.graph.bdofs.size(), 50u);  // the boundary stencils are exercised
+    const Eigen::MatrixXd A = assemble(B, true);
     const double scale = A.cwiseAbs().maxCoeff();
     // conservative: Σ_i D_i(W) = 0 for every W
     EXPECT_LT(A.colwise().sum().cwiseAbs().maxCoeff(), 1e-14 * scale) << "c2 scale " << c2_scale;
@@ -120,19 +105,21 @@ TEST(Dissipation, SymmetricNegativeSemiDefiniteAndConservative) {
   }
 }
 
-// The session-5 form: edge coefficients outside the projected Laplacian, −K_c4 P K. Its
+// The edge form (the default, `[euler] dissipation = edge`): −K_c4 P K, the coefficients
+// outside the projected Laplacian. Conservative too; its
 // eigenvalues over the mass stay in the left half plane on this box (measured: max real part
 // 1e-14 of the scale, round-off), so the suspicion that it has growing modes is not confirmed
 // here; but its symmetric part is indefinite, so W·MW can grow (a non-normal transient), and
 // the test above is not passed by just any dissipation.
-TEST(Dissipation, EdgeCoefficientFormWithProjectionIsNotEnergyStable) {
+TEST(Dissipation, EdgeFormIsNotEnergyStable) {
   const Box B = box(0.0);
-  const Eigen::MatrixXd A = assemble(B, true);
+  const Eigen::MatrixXd A = assemble(B, false);
   const double scale = A.cwiseAbs().maxCoeff();
+  EXPECT_LT(A.colwise().sum().cwiseAbs().maxCoeff(), 1e-14 * scale);
   const double sym = max_symmetric_eigenvalue(A);
   const double mscale = scale / *std::min_element(B.eg.lumped.begin(), B.eg.lumped.end());
   const double re = max_real_eigenvalue_over_mass(B, A);
-  std::printf("session-5 form: max eig of the symmetric part %.3e (scale %.3e), max real eig of M^-1 A %.3e (scale %.3e)\n",
+  std::printf("edge form: max eig of the symmetric part %.3e (scale %.3e), max real eig of M^-1 A %.3e (scale %.3e)\n",
               sym, scale, re, mscale);
   EXPECT_GT(sym, 1e-3 * scale);
   EXPECT_GT((A - A.transpose()).cwiseAbs().maxCoeff(), 1e-3 * scale);
