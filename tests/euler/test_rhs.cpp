@@ -172,18 +172,21 @@ TEST_P(Rhs, OneAndTwoThreadsGiveIdenticalBits) {
   s.motion.kind = "deformation";
   s.motion.amplitude = 0.1;
   s.motion.direction.assign(std::size_t(d), 1.0);
-  std::vector<std::vector<double>> out;
-  for (int threads : {1, 2}) {
-    s.threads = threads;
-    EulerModel model(s);
-    std::vector<double> y(model.size()), f(model.size());
-    model.initial_state(y);
-    model.rhs(0.25, y, f);
-    out.push_back(f);
+  for (const bool symmetric : {false, true}) {  // both dissipation forms
+    s.symmetric_dissipation = symmetric;
+    std::vector<std::vector<double>> out;
+    for (int threads : {1, 2}) {
+      s.threads = threads;
+      EulerModel model(s);
+      std::vector<double> y(model.size()), f(model.size());
+      model.initial_state(y);
+      model.rhs(0.25, y, f);
+      out.push_back(f);
+    }
+    omp_set_num_threads(omp_get_num_procs());
+    ASSERT_EQ(out[0].size(), out[1].size());
+    EXPECT_EQ(std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(double)), 0) << symmetric;
   }
-  omp_set_num_threads(omp_get_num_procs());
-  ASSERT_EQ(out[0].size(), out[1].size());
-  EXPECT_EQ(std::memcmp(out[0].data(), out[1].data(), out[0].size() * sizeof(double)), 0);
 #endif
 }
 
