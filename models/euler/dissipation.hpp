@@ -1,27 +1,29 @@
 // Jameson–Mavriplis artificial dissipation on the edge graph (undivided, node based), the
-// freezable part of the Euler rhs. Templates on the number of components so that the model
-// (nv = d + 2) and the linear-stability test (nv = 1, frozen coefficients) run the same kernels.
+// freezable part of the Euler rhs, in two forms ([euler] dissipation). Templates on the number
+// of components so that the model (nv = d + 2) and the linear-stability test
+// (tests/euler/test_dissipation.cpp: nv = 1, frozen coefficients) run the same kernels.
 //
-//   L_i  = Σ_{k∈S(i)} (W_k − W_i)        S(i): all neighbours of an interior dof; at a boundary
-//                                        dof those along boundary-face edges (`surface`) or none
-//   ν_i  = |Σ_k (p_k − p_i)| / Σ_k (p_k + p_i)  (pressure switch, all neighbours)
-//   c2_ab = λ_ab κ2 max(ν_a, ν_b),   s_i = (1/n_i) Σ_{e∋i} λ_e max(0, κ4 − κ2 max(ν_a, ν_b))
-//   d_ab = c2_ab (W_b − W_a) − (χ_b s_b L_b − χ_a s_a L_a)    added to a, subtracted from b
-// with χ_a = 1 if b ∈ S(a), else 0. Write L = −Q W (Q: row i is the graph Laplacian of the
-// stencil S(i)); then the fourth difference is D = −Qᵀ S Q W, symmetric negative
-// semi-definite for any frozen s ≥ 0, and −M⁻¹(K_c2 + Qᵀ S Q) has real eigenvalues ≤ 0 (M the
-// lumped mass, K_c2 the c2-weighted graph Laplacian). Σ_i D_i = 0 since each flux d_ab is
-// added to a and subtracted from b (conservative). Where c4 is uniform and S(i) is every
-// neighbour it is the Jameson–Mavriplis edge form −c4 (L_b − L_a).
+//   ν_i  = |Σ_k (p_k − p_i)| / Σ_k (p_k + p_i)               (pressure switch, all neighbours)
+//   c2_ab = λ_ab κ2 max(ν_a, ν_b),  c4_ab = λ_ab max(0, κ4 − κ2 max(ν_a, ν_b))
+//   L_i  = Σ_{k∈S(i)} (W_k − W_i)
+// edge (default): S(i) = all neighbours of an interior dof, none at a boundary dof (L_i = 0);
+//   d_ab = c2_ab (W_b − W_a) − c4_ab (L_b − L_a)
+// symmetric: S(i) = all neighbours of an interior dof, the neighbours along boundary-face
+//   edges at a boundary dof; s_i = mean of c4 over the dof's edges, χ_a = 1 if b ∈ S(a);
+//   d_ab = c2_ab (W_b − W_a) − (χ_b s_b L_b − χ_a s_a L_a)
+// d_ab is added to a and subtracted from b: both forms are conservative (Σ_i D_i = 0).
 //
-// Why (session 6). Session 5 used the edge form with L = 0 at boundary dofs: D = −K_c4 P K W
-// (P the projection on interior dofs). For varying c4 this is neither symmetric nor similar to
-// a semi-definite operator and it amplifies some modes (tests/euler/test_dissipation.cpp finds
-// eigenvalues of positive real part on a small box); it also left the edges along a wall with
-// no fourth difference at all, so odd-even modes along the surface were undamped. The full
-// L at boundary dofs is O(h ∂W/∂n) there (the neighbours lie on one side), a first-order error
-// in the boundary layer of nodes (euler/README.md); the surface stencil S(i) is one-sided only
-// where surfaces meet (lines in 3-D, points in 2-D).
+// Writing L = −Q W (row i of Q: the graph Laplacian of S(i)), the symmetric form's fourth
+// difference is −Qᵀ S Q W: symmetric negative semi-definite for any frozen s ≥ 0, so
+// −M⁻¹(K_c2 + Qᵀ S Q) has real eigenvalues ≤ 0 (M the lumped mass) and W·MW cannot grow. The
+// edge form is −K_c4 P K (P the projection on interior dofs): its eigenvalues stayed in the
+// left half plane in the test, but its symmetric part is indefinite (not energy-stable), and
+// the edges along a wall carry no fourth difference, which the ONERA M6 needs
+// (validation/euler_onera_m6/README.md). The edge form's L = 0 at boundary dofs keeps the
+// bump second order (the full L there is O(h ∂W/∂n), the neighbours lying on one side); the
+// symmetric form's surface stencil is one-sided only where surfaces meet, and its node
+// coefficient costs the bump accuracy on the finest mesh (euler/README.md), so the edge form
+// stays the default.
 #pragma once
 
 #include <algorithm>
