@@ -62,11 +62,12 @@ struct EulerSetup {
   MassKind mass = MassKind::lumped;
   int mass_sweeps = 3;
   double kappa2 = 0.5, kappa4 = 1.0 / 64.0;
+  bool symmetric_dissipation = false;           // dissipation.hpp: symmetric form, else edge form
   std::map<std::string, std::string> boundary;  // mesh group -> condition name
   MotionSpec motion;                            // kind = none: fixed mesh
   FieldFunction initial;                        // null: freestream
   FieldFunction exact;                          // optional: rho_l2_error in the summary
-  int threads = 0;                              // OpenMP threads, 0: default
+  int threads = 1;                              // OpenMP threads (0: the OpenMP default)
   // Force coefficients: reference area (2-D: length), length, moment centre, and the flow
   // direction (angle of attack) that defines lift and drag.
   double ref_area = 1.0, ref_length = 1.0, alpha = 0.0;
@@ -176,6 +177,7 @@ class EulerModel : public Model {
   std::vector<double> fn0_;
   struct Work {
     std::vector<double> x, v, Ud, W, p, q, c, G, Fe, De, D, L, nu, lam, bslot, fn, vdot, tmp;
+    std::vector<double> c2, c4, s4;  // dissipation coefficients: c2, c4 per edge, s per dof
     fem::CellGeometry cg;
     fem::EdgeGeometry eg;
   };
