@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/config.hpp"
@@ -111,6 +112,37 @@ std::string canonical(const Config& cfg, const OptionSpec& o) {
   return "";
 }
 
+// The option's default in the same canonical form, or "" if it has none that parses; a key a
+// newer dela added is, at its default, the physics of the dela that wrote the checkpoint.
+std::optional<std::string> canonical_default(const OptionSpec& o) {
+  if (!o.has_default) return std::nullopt;
+  try {
+    switch (o.kind) {
+      case OptionKind::real: return format_real(std::stod(o.default_value), 17);
+      case OptionKind::integer: return std::to_string(std::stol(o.default_value));
+      case OptionKind::reals: {
+        std::string r, item;
+        std::istringstream is(o.default_value);
+        while (std::getline(is, item, ','))
+          if (item.find_first_not_of(" \t") != std::string::npos)
+            r += (r.empty() ? "" : ",") + format_real(std::stod(item), 17);
+        return r;
+      }
+      case OptionKind::flag:
+      case OptionKind::text:
+      case OptionKind::choice: return o.default_value;
+    }
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+// Worker-thread counts never change a result (every threaded kernel is bit-identical for any
+// count), so they are not physics: a run may resume with another count.
+bool is_thread_count(const std::string& key) {
+  return key.size() >= 8 && key.compare(key.size() - 8, 8, ".threads") == 0;
+}
+
 }  // namespace
 
 std::string physics_fingerprint(const Config& cfg) {
@@ -118,7 +150,7 @@ std::string physics_fingerprint(const Config& cfg) {
   for (const auto& o : cfg.schema().options()) {
     const std::string section = o.key.substr(0, o.key.find('.'));
     if (section == "run" || section == "integrator" || section == "output" ||
-        o.key == "case.title")
+        o.key == "case.title" || is_thread_count(o.key))
       continue;
     s += o.key + " = " + canonical(cfg, o) + "\n";
   }
@@ -138,6 +170,18 @@ std::map<std::string, std::string> fingerprint_map(const std::string& text) {
   return m;
 }
 
+void check_time(const Checkpoint& c, const TransientOptions& opt, const std::string& file) {
+  const double tol = 1e-12 * std::max(1.0, std::abs(opt.t_end));
+  if (!(c.t < opt.t_end - tol))
+    throw InputError(file, "run.t_end",
+                     "checkpoint time " + format_real(c.t, 12) + " is not before t_end = " +
+                         format_real(opt.t_end, 12) + "; give a later run.t_end");
+  if (!(c.t >= opt.t0 - tol))
+    throw InputError(file, "run.t0",
+                     "checkpoint time " + format_real(c.t, 12) + " is before t0 = " +
+                         format_real(opt.t0, 12));
+}
+
 }  // namespace
 
 void check_restart(const Checkpoint& c, const Config& cfg, const TransientOptions& opt,
@@ -146,8 +190,16 @@ void check_restart(const Checkpoint& c, const Config& cfg, const TransientOption
   // Compared as key -> value maps: the line order follows the schema's declaration order,
   // which differs between analyses of the same case (a continuation start written by a sweep
   // for its sub-case, core/sweep.hpp).
-  if (c.physics != mine && fingerprint_map(c.physics) != fingerprint_map(mine)) {
-    const auto a = fingerprint_map(c.physics), b = fingerprint_map(mine);
+  if (c.physics == mine) return check_time(c, opt, file);
+  auto a = fingerprint_map(c.physics);
+  const auto b = fingerprint_map(mine);
+  // A checkpoint of an older dela: options added since are absent there and equal to it at
+  // their default; thread counts (fingerprinted by older builds) are not physics.
+  std::erase_if(a, [](const auto& kv) { return is_thread_count(kv.first); });
+  for (const auto& o : cfg.schema().options())
+    if (!a.count(o.key) && b.count(o.key) && canonical_default(o) == b.at(o.key))
+      a[o.key] = b.at(o.key);
+  if (a != b) {
     std::string diff;
     int n = 0;
     for (const auto& [k, v] : b) {
@@ -163,15 +215,7 @@ void check_restart(const Checkpoint& c, const Config& cfg, const TransientOption
                      "checkpoint was written by another case: " + diff +
                          "; restart only the case that wrote it");
   }
-  const double tol = 1e-12 * std::max(1.0, std::abs(opt.t_end));
-  if (!(c.t < opt.t_end - tol))
-    throw InputError(file, "run.t_end",
-                     "checkpoint time " + format_real(c.t, 12) + " is not before t_end = " +
-                         format_real(opt.t_end, 12) + "; give a later run.t_end");
-  if (!(c.t >= opt.t0 - tol))
-    throw InputError(file, "run.t0",
-                     "checkpoint time " + format_real(c.t, 12) + " is before t0 = " +
-                         format_real(opt.t0, 12));
+  check_time(c, opt, file);
 }
 
 // --- Checkpoint: binary, versioned, written atomically ------------------------------------

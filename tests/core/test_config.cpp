@@ -1,10 +1,13 @@
 // Configuration: unknown keys with suggestions, types, enums, ranges, collected errors,
 // overrides that win, the resolved file.
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "core/case_runner.hpp"
 #include "core/config.hpp"
 #include "core/errors.hpp"
+#include "core/transient.hpp"
 
 namespace dela {
 namespace {
@@ -154,6 +157,42 @@ TEST(Config, UserButcherTableRuns) {
   const auto h = run_case_text(base, "c", {"integrator.table=ARKODE_HEUN_EULER_2_1_2"}, {});
   EXPECT_NEAR(u.final_state[0], h.final_state[0], 1e-14);
   EXPECT_NEAR(u.final_state[1], h.final_state[1], 1e-14);
+}
+
+
+// A checkpoint written before an option existed, or with another thread count, restarts; one
+// whose physics differs in a real value is refused naming it.
+TEST(Restart, OptionsAddedLaterAtTheirDefaultAndThreadCountsAreNotADifference) {
+  Schema s = demo_schema();
+  s.section("solver", "demo").integer("threads", 1, "worker threads", Range::non_negative());
+  TransientOptions::declare(s);
+  const Config cfg(RawConfig::from_text("[plate]\nmodes = 6\n[solver]\nthreads = 2\n", "demo.cfg"), s);
+  const TransientOptions opt = TransientOptions::from(cfg);
+  EXPECT_EQ(physics_fingerprint(cfg).find("threads"), std::string::npos);
+
+  Checkpoint c;
+  c.t = 0.5 * (opt.t0 + opt.t_end);
+  const std::string mine = physics_fingerprint(cfg);
+  // An older dela: no plate.cavity line (its default, false, here) and a thread count.
+  std::string older;
+  std::istringstream is(mine);
+  for (std::string line; std::getline(is, line);)
+    if (line.rfind("plate.cavity", 0) != 0) older += line + "\n";
+  c.physics = older + "solver.threads = 3\n";
+  EXPECT_NO_THROW(check_restart(c, cfg, opt, "c.bin"));
+
+  // The same missing key is a difference when the case sets it away from its default.
+  const Config cavity(RawConfig::from_text("[plate]\nmodes = 6\ncavity = yes\n", "demo.cfg"), s);
+  try {
+    check_restart(c, cavity, opt, "c.bin");
+    ADD_FAILURE() << "a non-default value absent from the checkpoint was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plate.cavity = (absent) in the checkpoint, true here"),
+              std::string::npos) << e.what();
+  }
+  c.physics = older;  // and a changed value is always one
+  const Config modes(RawConfig::from_text("[plate]\nmodes = 7\n", "demo.cfg"), s);
+  EXPECT_THROW(check_restart(c, modes, opt, "c.bin"), InputError);
 }
 
 }  // namespace
