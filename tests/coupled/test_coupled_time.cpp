@@ -113,10 +113,12 @@ Err observed_order(const std::string& integrator, double dt, const char* name, E
 }
 
 // One test for the three schemes, so that the reference is computed once per process.
-// IMEX, ARK4(3)6L[2]SA: order 4. Fixed steps; the Newton tolerance far below the step error.
+// IMEX, ARK4(3)6L[2]SA: order 4. Fixed steps; the Newton tolerance (rtol 1e-10: corrections
+// below 1e-11 of the state) far below the step error (7e-7 at dt/2) and far enough above the
+// round-off of the KLU solve that a rounding change cannot fail it (rtol 1e-13 did, once).
 void imex_order() {
   const Err p = observed_order("method = imex\ntable = ARKODE_ARK436L2SA_DIRK_6_3_4\nlinear_solver = klu\n"
-                               "rtol = 1e-13\natol = 1e-16",
+                               "rtol = 1e-10\natol = 1e-13",
                                1e-5, "imex ARK436L2SA");
   EXPECT_GT(p.structure, 3.5);
 }
