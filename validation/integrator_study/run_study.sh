@@ -1,5 +1,6 @@
 #!/bin/sh
-# Reruns one work-precision study of README.md: ./validation/integrator_study/run_study.sh vortex|pitch|panel
+# Reruns one work-precision study of README.md:
+#   ./validation/integrator_study/run_study.sh vortex|pitch|panel|panel_stiff
 # (from the repository root, after building build/bin/dela). Results in
 # validation/integrator_study/results/<study>/ (CSV + PNG; the reference state is not kept in git).
 set -e
@@ -8,13 +9,23 @@ D=validation/integrator_study
 T=ARKODE_HEUN_EULER_2_1_2,ARKODE_KNOTH_WOLKE_3_3,ARKODE_BOGACKI_SHAMPINE_4_2_3,ARKODE_ZONNEVELD_5_3_4
 T=$T,CLASSICAL_RK4_4,ARKODE_DORMAND_PRINCE_7_4_5,ARKODE_VERNER_8_5_6
 T=$T,multistage:SEBER_BENDIKSEN_4STAGE,multistage:SEBER_BENDIKSEN_4STAGE@freeze_after_stage=0
+# IMEX (coupled cases only: structure implicit, KLU on the plate's Jacobian). At a fixed step the
+# Newton iteration stops at ARKODE's test on rtol/atol, so tight tolerances keep the nonlinear
+# solve's error below the smallest target (1e-9 of the deflection).
+I=@linear_solver=klu@rtol=1e-10@atol=1e-14
+IMEX=imex:ARKODE_ARK324L2SA_DIRK_4_2_3$I,imex:ARKODE_ARK436L2SA_DIRK_6_3_4$I
+# The stiff panel: the explicit schemes that were cheapest on the panel, and the IMEX pairs.
+S=CLASSICAL_RK4_4,ARKODE_DORMAND_PRINCE_7_4_5,multistage:SEBER_BENDIKSEN_4STAGE@freeze_after_stage=0,$IMEX
 case "$1" in
   vortex) exec nice -n 10 build/bin/dela work-precision $D/vortex.cfg --tables $T --levels 5 \
             --stable-steps 200 --targets 1e-3,1e-4,1e-5,1e-6 --output $D/results/vortex ;;
   pitch)  exec nice -n 10 build/bin/dela work-precision $D/pitch.cfg --tables $T --levels 4 \
             --stable-steps 300 --history CL --targets 1e-1,1e-2,1e-3,1e-4 --output $D/results/pitch ;;
-  panel)  exec nice -n 10 build/bin/dela work-precision $D/panel.cfg --tables $T --levels 4 \
+  panel)  exec nice -n 10 build/bin/dela work-precision $D/panel.cfg --tables $T,$IMEX --levels 4 \
             --stable-steps 300 --history probe_uz --quantity E_tot --targets 1e-3,1e-6,1e-8,1e-9 \
             --output $D/results/panel ;;
-  *) echo "usage: $0 vortex|pitch|panel" >&2; exit 1 ;;
+  panel_stiff) exec nice -n 10 build/bin/dela work-precision $D/panel_stiff.cfg --tables $S --levels 3 \
+            --stable-steps 300 --history probe_uz --quantity E_tot --targets 1e-3,1e-6,1e-8,1e-9 \
+            --output $D/results/panel_stiff ;;
+  *) echo "usage: $0 vortex|pitch|panel|panel_stiff" >&2; exit 1 ;;
 esac
