@@ -9,10 +9,10 @@ D=validation/integrator_study
 T=ARKODE_HEUN_EULER_2_1_2,ARKODE_KNOTH_WOLKE_3_3,ARKODE_BOGACKI_SHAMPINE_4_2_3,ARKODE_ZONNEVELD_5_3_4
 T=$T,CLASSICAL_RK4_4,ARKODE_DORMAND_PRINCE_7_4_5,ARKODE_VERNER_8_5_6
 T=$T,multistage:SEBER_BENDIKSEN_4STAGE,multistage:SEBER_BENDIKSEN_4STAGE@freeze_after_stage=0
-# IMEX (coupled cases only: structure implicit, KLU on the plate's Jacobian). At a fixed step the
-# Newton iteration stops at ARKODE's test on rtol/atol, so tight tolerances keep the nonlinear
-# solve's error below the smallest target (1e-9 of the deflection).
-I=@linear_solver=klu@rtol=1e-10@atol=1e-14
+# IMEX (coupled cases only: structure implicit, KLU on the plate's Jacobian). At a fixed step
+# rtol/atol only set the Newton test; rtol 1e-10, atol 1e-14 gave the same u_z errors to 4 digits
+# on the panel (README), at more iterations.
+I=@linear_solver=klu@rtol=1e-7@atol=1e-11
 IMEX=imex:ARKODE_ARK324L2SA_DIRK_4_2_3$I,imex:ARKODE_ARK436L2SA_DIRK_6_3_4$I
 # The stiff panel: the explicit schemes that were cheapest on the panel, and the IMEX pairs.
 S=CLASSICAL_RK4_4,ARKODE_DORMAND_PRINCE_7_4_5,multistage:SEBER_BENDIKSEN_4STAGE@freeze_after_stage=0,$IMEX
