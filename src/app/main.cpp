@@ -312,16 +312,17 @@ int cmd_work_precision(int argc, char** argv) {
   tools::WorkPrecisionSpec w;
   w.compare = compare_spec(a, "work-precision", "_work_precision");
   const tools::CompareSpec& s = w.compare;
-  auto integer = [&](const std::string& name, double max) -> std::optional<long> {
+  // A count flag in 1..max (checked here, so the narrowing below cannot lose anything).
+  auto count_flag = [&](const std::string& name, int max) -> std::optional<int> {
     const auto n = real_flag(a, name, false);
     if (!n) return std::nullopt;
-    if (*n != std::floor(*n) || *n > max)
-      throw InputError("command line", "--" + name, "must be an integer 1.." + format_real(max) +
+    if (*n != std::floor(*n) || *n < 1 || *n > max)
+      throw InputError("command line", "--" + name, "must be an integer 1.." + std::to_string(max) +
                                                         ", not " + a.flags.at(name));
-    return static_cast<long>(*n);
+    return static_cast<int>(*n);
   };
-  w.levels = static_cast<int>(integer("levels", 20).value_or(w.levels));
-  w.stable_steps = integer("stable-steps", 1e9).value_or(w.stable_steps);
+  w.levels = count_flag("levels", 20).value_or(w.levels);
+  w.stable_steps = count_flag("stable-steps", 1000000000).value_or(w.stable_steps);
   w.refine = real_flag(a, "refine", false).value_or(w.refine);
   if (a.flags.count("targets")) w.targets = reals_flag(a, "targets");
   const auto res = tools::work_precision(w);
