@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Usage: lco_curve_partial.py PNG. Interim lco_curve figure: modal reference (reference.csv rows, lambda = 800 row values) with
 tolerance bands, and the FE meshes that have finished (session 5 lambda = 800 runs from the
-README tables, session 6 lambda = 900 runs measured from their kept histories)."""
+README tables, session 6 lambda = 900 runs: 8x8, 12x12 from their kept histories, 16x16 and the limits
+from the run's summary.json)."""
 import sys
 import matplotlib
 matplotlib.use("Agg")
@@ -12,7 +13,10 @@ from figure_style import finish
 # Measured (README: lambda = 800 convergence table of session 5; lambda = 900 table of session 6):
 # w/h at 0.75a, centre half range, omega per mesh.
 fe = {"800": {"8": [1.1183, 0.4862, 53.81], "12": [1.0785, 0.4380, 54.80], "16": [1.0615, 0.4206, 55.14]},
-      "900": {"8": [1.27407, 0.57880, 57.438], "12": [1.23331, 0.51781, 58.446]}}
+      "900": {"8": [1.27407, 0.57880, 57.438], "12": [1.23331, 0.51781, 58.446],
+              "16": [1.21639, 0.49896, 58.7415]}}
+# The 8/12/16 Richardson limits (observed order) of the lambda = 900 run (validation rows):
+limit = {900: (1.18561, 0.479370, 59.0229)}
 modal = {600: (0.581977, 0.217913, 47.0484), 700: (0.846074, 0.321672, 51.4356),
          800: (1.0358, 0.39676, 55.568), 900: (1.190425, 0.474387, 59.0775)}
 tol = (0.013, 0.005, 0.0008)
@@ -30,8 +34,10 @@ for q, ax in enumerate(axes):
         if pts:
             ax.plot([p[0] for p in pts], [p[1] for p in pts], "o--", ms=5,
                     color=plt.cm.Blues(0.45 + 0.25 * k), label=f"FE {n}x{n}x2 (finished runs)")
+    for l, v in limit.items():
+        ax.plot([l], [v[q]], "rx", ms=9, mew=2, label="FE 8/12/16 Richardson limit")
     finish(ax, "λ = 2qa³/(βD)  [-]", labels[q])
 fig.suptitle("LCO of the SS square panel: the FE meshes that finished (λ = 800: session 5; "
-             "λ = 900: session 6) against the modal reference; 600, 700 and the 16x16 at 900 not yet run")
+             "λ = 900: session 6) against the modal reference; 600 and 700 not yet run")
 fig.tight_layout()
 fig.savefig(sys.argv[1])
