@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -42,7 +43,20 @@ DistributedEulerModel::DistributedEulerModel(EulerSetup s, const parallel::Commu
 }
 
 std::optional<StateDistribution> DistributedEulerModel::distribution() const {
-  return StateDistribution{&comm_handle_, std::int64_t(nvar() + 1) * global_dofs_};
+  // The partition line of this rank's checkpoint piece: a checkpoint restarts only onto the
+  // same owned dofs (FNV-1a of their global ids), not onto another mesh, METIS or rank count.
+  std::uint64_t h = 1469598103934665603ull;
+  for (int i = 0; i < part_.plan.n_owned; ++i) {
+    h ^= std::uint64_t(part_.plan.global[std::size_t(i)]);
+    h *= 1099511628211ull;
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  const std::string line = "partition rank " + std::to_string(comm_.rank()) + " of " +
+                           std::to_string(comm_.size()) + ", " + std::to_string(part_.plan.n_owned) +
+                           " of " + std::to_string(global_dofs_) + " dofs owned, fnv1a " + hex;
+  return StateDistribution{&comm_handle_, std::int64_t(nvar() + 1) * global_dofs_, comm_.rank(),
+                           comm_.size(), line};
 }
 
 std::span<const double> DistributedEulerModel::local_state(std::span<const double> y) const {

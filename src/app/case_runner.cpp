@@ -104,10 +104,11 @@ std::optional<CaseResult> finished_run(const std::filesystem::path& dir, const C
 // The checkpoint an interrupted run of the same physics left in `dir`, or "" (start afresh).
 std::filesystem::path resumable_checkpoint(const std::filesystem::path& dir, const Config& cfg,
                                            const Model* model) {
-  const auto file = dir / "checkpoint.bin";
-  if (!model || !std::filesystem::exists(file)) return {};
+  if (!model) return {};
+  const auto file = checkpoint_piece(dir / "checkpoint.bin", *model);  // a rank's own piece
+  if (!std::filesystem::exists(file)) return {};
   try {
-    const Checkpoint c = Checkpoint::load(file, model->layout());
+    const Checkpoint c = Checkpoint::load(file, *model);
     check_restart(c, cfg, TransientOptions::from(cfg), file.string());
     return file;
   } catch (const InputError&) {
@@ -146,7 +147,7 @@ std::vector<std::string> check_case(const Config& cfg, const AnalysisInfo& analy
                          "without --restart");
     else if (ctx.prebuilt_model)
       check([&] {
-        const Checkpoint c = Checkpoint::load(options.restart_file, ctx.prebuilt_model->layout());
+        const Checkpoint c = Checkpoint::load(options.restart_file, *ctx.prebuilt_model);
         check_restart(c, cfg, TransientOptions::from(cfg), options.restart_file.string());
       });
   }
@@ -154,13 +155,15 @@ std::vector<std::string> check_case(const Config& cfg, const AnalysisInfo& analy
 }
 
 CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
-                   const RunOptions& options) {
+                   const RunOptions& given) {
   const auto wall0 = Clock::now();
   const std::string started = utc_now();
   (void)output_rank();  // an MPI launch starts MPI here: rank 0 alone prints from now on
   raw.apply_overrides(overrides);
   const Config cfg = load_case(raw);
   const AnalysisInfo& analysis = find_analysis(raw);
+  RunOptions options = given;  // an MPI launch restarts each rank from its own piece
+  options.restart_file = rank_restart_file(given.restart_file);
 
   // Everything that can reject the input runs before anything is written.
   CaseResult result;
@@ -168,7 +171,9 @@ CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
   AnalysisContext ctx{cfg, registry(), none, options, result, {}, {}};
   std::vector<std::string> problems = check_case(cfg, analysis, options, ctx);
   for (auto& p : distributed_run_problems(cfg, analysis, options, ctx.prebuilt_model.get())) problems.push_back(p);
-  if (!problems.empty()) throw InputError(problems);
+  on_all_ranks([&] {  // a piece that fails to load on one rank stops all of them
+    if (!problems.empty()) throw InputError(problems);
+  });
   // Last, as it may create the (empty) output folder; an MPI launch writes from rank 0 only.
   on_all_ranks([&] {
     if (output_rank() && !options.output_dir.empty()) check_output_dir(options.output_dir);
@@ -177,6 +182,7 @@ CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
   if (options.resume && !options.output_dir.empty()) {
     if (std::optional<CaseResult> done = finished_run(options.output_dir, cfg)) return *done;
     run_options.restart_file = resumable_checkpoint(options.output_dir, cfg, ctx.prebuilt_model.get());
+    if (!on_every_rank(!run_options.restart_file.empty())) run_options.restart_file.clear();
   }
 
   // `raw` already holds this run's overrides; a sub-case adds its own on top. An interrupted

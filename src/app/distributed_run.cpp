@@ -1,5 +1,10 @@
 #include "distributed_run.hpp"
 
+#include <algorithm>
+
+#include "core/errors.hpp"
+#include "core/transient.hpp"
+
 #ifdef DELA_MPI
 #include "parallel/collective.hpp"
 #include "parallel/world.hpp"
@@ -25,12 +30,64 @@ std::vector<std::string> distributed_run_problems(const Config& cfg, const Analy
   else if (model && !model->distribution())
     p.push_back(cfg.origin("case.model") + ": case.model: " + ranks + "model '" + cfg.text("case.model") +
                 "' is not distributed (distributed: euler); run it without mpirun");
-  if (!options.restart_file.empty() || options.resume)
-    p.push_back("command line: --restart: " + ranks + "restarts of a distributed run are not implemented yet");
-  if (analysis.uses_integrator && cfg.real("run.checkpoint_dt") > 0)
-    p.push_back(cfg.origin("run.checkpoint_dt") + ": run.checkpoint_dt: " + ranks +
-                "per-rank checkpoints are not implemented yet; give 0");
+  // The pieces of one checkpoint are written one after the other: an interruption between two
+  // writes leaves pieces of different times, which no rank can see alone. (A piece that does
+  // not load is reported by the runner's own check.)
+  if (!options.restart_file.empty() && model && model->distribution()) {
+    double t = 0.0;
+    bool loaded = true;
+    try {
+      t = Checkpoint::load(options.restart_file, *model).t;
+    } catch (const InputError&) {
+      loaded = false;
+    }
+    if (on_every_rank(loaded) && w->min(t) != w->max(t))
+      p.push_back(options.restart_file.parent_path().string() + ": --restart: " + ranks +
+                  "the ranks' checkpoint pieces hold different times (" + format_real(w->min(t), 12) +
+                  " to " + format_real(w->max(t), 12) + "; a run stopped while writing them); rerun the case");
+  }
   return p;
+}
+
+std::filesystem::path rank_restart_file(const std::filesystem::path& file) {
+  const auto* w = parallel::launched_world();
+  if (!w || file.empty()) return file;
+  namespace fs = std::filesystem;
+  const fs::path piece = checkpoint_piece(file, w->rank(), w->size());
+  std::error_code ec;
+  if (fs::exists(piece, ec)) return piece;
+  // Rank 0's piece names the rank count a checkpoint was written with.
+  const std::string head = file.stem().string() + ".rank0of", tail = file.extension().string();
+  std::vector<int> counts;
+  const fs::path dir = file.parent_path().empty() ? fs::path(".") : file.parent_path();
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n.size() <= head.size() + tail.size() || n.compare(0, head.size(), head) != 0 ||
+        n.compare(n.size() - tail.size(), tail.size(), tail) != 0)
+      continue;
+    const std::string m = n.substr(head.size(), n.size() - head.size() - tail.size());
+    if (m.find_first_not_of("0123456789") == std::string::npos && m.size() < 6) counts.push_back(std::stoi(m));
+  }
+  std::sort(counts.begin(), counts.end());
+  const std::string here = "mpirun with " + std::to_string(w->size()) + " ranks: ";
+  if (!counts.empty()) {
+    std::string list;
+    for (int m : counts) list += (list.empty() ? "" : ", ") + std::to_string(m);
+    throw InputError(file.string(), "--restart",
+                     here + "the checkpoint was written on " + list +
+                         " ranks, and a checkpoint restarts only on the rank count that wrote it; run "
+                         "mpirun -np " + std::to_string(counts.front()));
+  }
+  if (fs::exists(file, ec))
+    throw InputError(file.string(), "--restart",
+                     here + "a serial checkpoint (no per-rank pieces " + piece.filename().string() +
+                         "); restart it without mpirun");
+  return piece;  // the load says that it does not exist
+}
+
+bool on_every_rank(bool b) {
+  const auto* w = parallel::launched_world();
+  return w ? w->min(b ? 1.0 : 0.0) > 0.5 : b;
 }
 
 void on_all_ranks(const std::function<void()>& f) {
@@ -46,6 +103,8 @@ std::vector<std::string> distributed_run_problems(const Config&, const AnalysisI
   return {};
 }
 void on_all_ranks(const std::function<void()>& f) { f(); }
+std::filesystem::path rank_restart_file(const std::filesystem::path& file) { return file; }
+bool on_every_rank(bool b) { return b; }
 #endif
 
 }  // namespace dela

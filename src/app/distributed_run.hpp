@@ -2,9 +2,11 @@
 // process sees none of it): rank 0 alone writes the output folder, every check that can fail
 // on one rank is agreed by all, and what a distributed run cannot do yet is refused up front
 // with one line: a model without a distributed form, an analysis other than transient /
-// euler.transient, checkpoints and restarts (per-rank checkpoint files are not written yet).
+// euler.transient. Checkpoints are per rank (core/transient.hpp checkpoint_piece): every rank
+// writes and restarts from its own piece, on the rank count that wrote them only.
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -22,5 +24,11 @@ std::vector<std::string> distributed_run_problems(const Config& cfg, const Analy
                                                   const RunOptions& options, const Model* model);
 // Runs f; in an MPI launch every rank then throws if f threw on any (parallel/collective.hpp).
 void on_all_ranks(const std::function<void()>& f);
+// In an MPI launch: the restart file as given (OUT/checkpoint.bin) mapped to this rank's piece;
+// an InputError, the same on every rank, if the folder holds the pieces of another rank count
+// or a serial checkpoint only. A serial process: `file` itself.
+std::filesystem::path rank_restart_file(const std::filesystem::path& file);
+// Collective: true if `b` is true on every rank (a serial process: b).
+bool on_every_rank(bool b);
 
 }  // namespace dela

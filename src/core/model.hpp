@@ -122,6 +122,8 @@ enum class FreezeMode { evaluate, refresh, reuse };
 struct StateDistribution {
   const void* comm = nullptr;    // const MPI_Comm*
   std::int64_t global_size = 0;  // sum of the ranks' state sizes
+  int rank = 0, ranks = 1;        // this process in the launch: its checkpoint piece
+  std::string partition;          // one line naming this rank's part, kept in its checkpoint
 };
 
 class Model {

@@ -108,10 +108,13 @@ TransientResult AnalysisContext::transient(Model& model, const OutputObserver& o
   TransientOptions opt = TransientOptions::from(cfg);
   if (!run.progress) opt.progress_s = 0.0;
   opt.progress_prefix = run.progress_prefix;
-  if (opt.checkpoint_dt > 0.0 && out.enabled()) opt.checkpoint_file = out.durable_file("checkpoint.bin");
+  // Every rank of a distributed model writes its own piece; the output folder is rank 0's.
+  if (opt.checkpoint_dt > 0.0 && (out.enabled() || (model.distribution() && !run.output_dir.empty())))
+    opt.checkpoint_file = checkpoint_piece(
+        out.enabled() ? out.durable_file("checkpoint.bin") : run.output_dir / "checkpoint.bin", model);
   std::optional<Checkpoint> restart;
-  if (!run.restart_file.empty()) {
-    restart = Checkpoint::load(run.restart_file, model.layout());
+  if (!run.restart_file.empty()) {  // a distributed run's: this rank's piece (app/distributed_run)
+    restart = Checkpoint::load(run.restart_file, model);
     check_restart(*restart, cfg, opt, run.restart_file.string());
   }
   auto integrator = make_integrator();

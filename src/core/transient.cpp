@@ -301,9 +301,28 @@ Checkpoint Checkpoint::parse(const std::string& bytes, const std::string& p,
   return c;
 }
 
-Checkpoint Checkpoint::load(const std::filesystem::path& path, const StateLayout& layout) {
-  Checkpoint c = load(path, layout.size());
-  const std::string mine = layout.describe();
+std::string checkpoint_layout(const Model& model) {
+  std::string d = model.layout().describe();
+  if (const auto dist = model.distribution()) d += dist->partition + "\n";
+  return d;
+}
+
+std::filesystem::path checkpoint_piece(const std::filesystem::path& file, int rank, int ranks) {
+  if (ranks <= 1) return file;
+  const std::string piece = ".rank" + std::to_string(rank) + "of" + std::to_string(ranks);
+  return file.parent_path() / (file.stem().string() + piece + file.extension().string());
+}
+
+std::filesystem::path checkpoint_piece(const std::filesystem::path& file, const Model& model) {
+  const auto d = model.distribution();
+  return d ? checkpoint_piece(file, d->rank, d->ranks) : file;
+}
+
+namespace {
+
+// load() and then the recorded layout against `mine` (describe() lines, then a partition).
+Checkpoint load_checked(const std::filesystem::path& path, std::size_t size, const std::string& mine) {
+  Checkpoint c = Checkpoint::load(path, size);
   if (c.layout == mine) return c;
   auto lines = [](const std::string& d) {
     std::vector<std::string> v;
@@ -320,6 +339,16 @@ Checkpoint Checkpoint::load(const std::filesystem::path& path, const StateLayout
   throw InputError(path.string(), "--restart",
                    "the checkpoint's state block " + std::to_string(i + 1) + " is " + show(a, i) +
                        ", the case's " + show(b, i) + " (name size count components)");
+}
+
+}  // namespace
+
+Checkpoint Checkpoint::load(const std::filesystem::path& path, const StateLayout& layout) {
+  return load_checked(path, layout.size(), layout.describe());
+}
+
+Checkpoint Checkpoint::load(const std::filesystem::path& path, const Model& model) {
+  return load_checked(path, model.size(), checkpoint_layout(model));
 }
 
 // --- The driver -----------------------------------------------------------------------------
@@ -500,7 +529,7 @@ TransientResult integrate(Model& model, Integrator& integrator, const TransientO
       stats += integrator.stats();
       h0 = integrator.last_step();
       if (!opt.checkpoint_file.empty() && seg_end < opt.t_end - t_tol) {
-        Checkpoint c{t, h0, y, r.history, stats, opt.physics, model.layout().describe()};
+        Checkpoint c{t, h0, y, r.history, stats, opt.physics, checkpoint_layout(model)};
         c.save(opt.checkpoint_file);
       }
     }

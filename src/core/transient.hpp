@@ -67,12 +67,23 @@ struct Checkpoint {
   // load() and then the state's blocks by name against `layout`: InputError naming the first
   // block that differs (another model, mesh or mode set).
   static Checkpoint load(const std::filesystem::path& path, const StateLayout& layout);
+  // The same against checkpoint_layout(model): a distributed model's partition too.
+  static Checkpoint load(const std::filesystem::path& path, const Model& model);
   // Reads and checks the structure (sizes against the bytes present: a crafted header cannot
   // make it allocate or loop); InputError naming the file otherwise.
   static Checkpoint load(const std::filesystem::path& path, std::size_t expected_size);
   static Checkpoint parse(const std::string& bytes, const std::string& name,
                           std::size_t expected_size);
 };
+
+// What a checkpoint of `model` records as its layout: StateLayout::describe(), and for a
+// distributed model (issue 15) the line of its partition.
+std::string checkpoint_layout(const Model& model);
+// The file a process writes or reads for the checkpoint `file` (OUT/checkpoint.bin): `file`
+// itself, or on rank k of a distributed model's N ranks its own piece beside it,
+// OUT/checkpoint.rank<k>of<N>.bin (restarts on the same rank count only).
+std::filesystem::path checkpoint_piece(const std::filesystem::path& file, int rank, int ranks);
+std::filesystem::path checkpoint_piece(const std::filesystem::path& file, const Model& model);
 
 // "section.key = value" lines of every physics option of a resolved case (sorted).
 std::string physics_fingerprint(const Config& cfg);

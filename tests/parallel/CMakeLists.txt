@@ -30,6 +30,15 @@ if(DELA_MPI)
                        --run.t_end=0.05 --run.output_dt=0.025 --integrator.dt=0.001
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       set_tests_properties(mpi_dela_run_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
+      # Per-rank checkpoints: a restart on N ranks equals the uninterrupted N-rank run (bit for
+      # bit, fixed-step multistage scheme), and a checkpoint of another rank count is refused.
+      add_test(NAME mpi_restart_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_restart.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/euler_wedge.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_restart_np${np} --case.analysis=euler.transient
+                       --run.output_dt=0.01 --integrator.dt=0.001
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(mpi_restart_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
     endforeach()
   endif()
 endif()

@@ -51,7 +51,10 @@ class ReactionDiffusion final : public Model {
   const StateLayout& layout() const override { return layout_; }
   std::optional<StateDistribution> distribution() const override {
     if (!comm_) return std::nullopt;
-    return StateDistribution{&comm_handle_, kN};
+    StateDistribution d;
+    d.comm = &comm_handle_;
+    d.global_size = kN;
+    return d;
   }
   void initial_state(std::span<double> y0) const override {
     for (int l = 0; l < plan_.n_owned; ++l) {
