@@ -336,6 +336,13 @@ Checkpoint load_checked(const std::filesystem::path& path, std::size_t size, con
   auto show = [](const std::vector<std::string>& v, std::size_t k) {
     return k < v.size() ? "'" + v[k] + "'" : std::string("nothing");
   };
+  auto partition = [](const std::vector<std::string>& v, std::size_t k) {
+    return k < v.size() && v[k].rfind("partition ", 0) == 0;
+  };
+  if (partition(a, i) || partition(b, i))
+    throw InputError(path.string(), "--restart",
+                     "the checkpoint is of another partition: " + show(a, i) + " there, " + show(b, i) +
+                         " here; restart on the mesh and rank count that wrote it");
   throw InputError(path.string(), "--restart",
                    "the checkpoint's state block " + std::to_string(i + 1) + " is " + show(a, i) +
                        ", the case's " + show(b, i) + " (name size count components)");

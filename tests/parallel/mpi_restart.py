@@ -13,7 +13,8 @@ wall-clock seconds excluded), and its history.csv, flow.vtu and wall_cp.csv equa
 character for character: the restart is the uninterrupted run; a restart from a piece with one
 value nudged by 1e-9 does not (the pieces are read). Then bad restarts exit 1 on
 every rank with one `dela:` line and no output folder: pieces of another rank count, a serial
-checkpoint, and two ranks' pieces swapped (a load that fails on some ranks only).
+checkpoint, two ranks' pieces swapped (a load that fails on some ranks only), a piece of
+another partition (its partition line changed), and pieces of different times.
 """
 import os, shutil, struct, subprocess, sys
 
@@ -119,6 +120,18 @@ p = pieces(full, n)
 for k, src in enumerate([p[1], p[0]] + p[2:]):
     shutil.copy(src, os.path.join(swap, f"checkpoint.rank{k}of{n}.bin"))
 refused(f"pieces of ranks 0 and 1 swapped", n, os.path.join(swap, "checkpoint.bin"), "--restart")
+# Rank 0's piece of t = 0.04 beside the others' of t = 0.02 (a run stopped between two writes).
+mixed = os.path.join(work, "mixed")
+shutil.copytree(cut, mixed)
+shutil.copy(pieces(full, n)[0], pieces(mixed, n)[0])
+refused("pieces of different times", n, os.path.join(mixed, "checkpoint.bin"), "different times")
+# Rank 0's piece with another partition line (its hash changed): the state sizes agree, the part does not.
+moved = os.path.join(work, "moved")
+shutil.copytree(cut, moved)
+b = open(pieces(moved, n)[0], "rb").read()
+at = b.rindex(b"fnv1a ") + len(b"fnv1a ")
+open(pieces(moved, n)[0], "wb").write(b[:at] + (b"1" if b[at:at + 1] != b"1" else b"2") + b[at + 1:])
+refused("another partition", n, os.path.join(moved, "checkpoint.bin"), "of another partition")
 
 for f in failures:
     print("FAIL:", f)
