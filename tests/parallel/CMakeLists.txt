@@ -1,4 +1,5 @@
 dela_add_test(test_halo_plan SOURCES test_halo_plan.cpp LABELS unit LIBS dela_parallel)
+dela_add_test(test_checkpoint_piece SOURCES test_checkpoint_piece.cpp LABELS unit)
 
 # MPI tests: one executable run by mpiexec on 2 and 3 ranks (label mpi), only with DELA_MPI.
 # OpenMPI refuses to run as root without its two opt-in variables (CI and setup run as root).
