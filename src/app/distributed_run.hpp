@@ -19,7 +19,8 @@ namespace dela {
 
 // True in a serial process and on rank 0 of an MPI launch.
 bool output_rank();
-// One line per thing a distributed run refuses; empty in a serial process.
+// One line per thing a distributed run refuses, the same on every rank (collective: the ranks'
+// restart pieces must hold one time); empty in a serial process.
 std::vector<std::string> distributed_run_problems(const Config& cfg, const AnalysisInfo& analysis,
                                                   const RunOptions& options, const Model* model);
 // Runs f; in an MPI launch every rank then throws if f threw on any (parallel/collective.hpp).
