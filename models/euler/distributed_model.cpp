@@ -155,11 +155,7 @@ void DistributedEulerModel::summarize(double t, std::span<const double> y, Summa
   const auto yl = local_state(y);
   parallel::all_or_none(comm_, [&] { local_->recover(t, yl, W); });
   const auto V = volume_.view(y);
-  auto pressure_of = [&](const double* Wa) {
-    double k = 0.0;
-    for (int r = 0; r < d; ++r) k += Wa[1 + r] * Wa[1 + r];
-    return (su.gamma - 1.0) * (Wa[d + 1] - 0.5 * k / Wa[0]);
-  };
+  auto pressure_of = [&](const double* Wa) { return pressure(d, su.gamma, Wa); };
   double rho_min = std::numeric_limits<double>::infinity(), dev = 0.0;
   for (long i = 0; i < n; ++i) {
     rho_min = std::min(rho_min, W[std::size_t(i * nv)]);

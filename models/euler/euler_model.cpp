@@ -1,6 +1,7 @@
 // EulerModel: construction, state recovery (mass solve), time steps, forces, diagnostics.
 // The right-hand side kernels are in euler_rhs.cpp.
 #include "euler/euler_model.hpp"
+#include "euler/gas.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -249,11 +250,7 @@ Forces EulerModel::forces(double t, std::span<const double> y) const {
     mass_solve(eg0_, fluid_.view(y), volume_.view(y), W);
   }
   const double gamma = setup_.gamma;
-  auto pressure_of = [&](const double* Wa) {
-    double k = 0.0;
-    for (int r = 0; r < d; ++r) k += Wa[1 + r] * Wa[1 + r];
-    return (gamma - 1.0) * (Wa[d + 1] - 0.5 * k / Wa[0]);
-  };
+  auto pressure_of = [&](const double* Wa) { return pressure(d, gamma, Wa); };
   const double p_inf = pressure_of(setup_.w_inf.data());
   Forces F;
   const auto& xc = setup_.moment_center;
@@ -340,11 +337,7 @@ void EulerModel::summarize(double t, std::span<const double> y, Summary& s) cons
   // Entropy error s / s_inf - 1 (volume-weighted L2): zero for smooth isentropic flow from a
   // uniform freestream (subsonic bump), a measure of the spurious entropy of the scheme.
   {
-    auto pressure_of = [&](const double* Wa) {
-      double k = 0.0;
-      for (int r = 0; r < d; ++r) k += Wa[1 + r] * Wa[1 + r];
-      return (setup_.gamma - 1.0) * (Wa[d + 1] - 0.5 * k / Wa[0]);
-    };
+    auto pressure_of = [&](const double* Wa) { return pressure(d, setup_.gamma, Wa); };
     const double s_inf = pressure_of(setup_.w_inf.data()) / std::pow(setup_.w_inf[0], setup_.gamma);
     double e2 = 0.0, vol = 0.0;
     for (int i = 0; i < graph_.num_dofs; ++i) {

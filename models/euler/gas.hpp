@@ -11,6 +11,14 @@
 
 namespace dela::euler {
 
+// p of W in `dim` dimensions chosen at run time (summaries and post-processing; the kernels use
+// Gas<D>::pressure, the same expression with D fixed).
+inline double pressure(int dim, double gamma, const double* W) {
+  double m2 = 0.0;
+  for (int r = 0; r < dim; ++r) m2 += W[1 + r] * W[1 + r];
+  return (gamma - 1.0) * (W[dim + 1] - 0.5 * m2 / W[0]);
+}
+
 template <int D>
 struct Gas {
   static constexpr int nvar = D + 2;
