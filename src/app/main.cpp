@@ -236,14 +236,19 @@ int cmd_compare(int argc, char** argv) {
   s.rtols = reals_flag(a, "rtol");
   s.atol_ratio = real_flag(a, "atol-ratio", false).value_or(s.atol_ratio);
   const auto rows = tools::compare_integrators(s).rows;
-  std::cout << std::left << std::setw(40) << "table" << std::setw(12) << "dt/rtol" << std::setw(14)
+  // The first column is as wide as the longest spec (a table@option spec can be long), so a
+  // value never runs into its neighbour.
+  std::size_t w = std::string("table").size();
+  for (const auto& r : rows) w = std::max(w, r.table.size());
+  const int tw = static_cast<int>(w + 2);
+  std::cout << std::left << std::setw(tw) << "table" << std::setw(12) << "dt/rtol" << std::setw(14)
             << "error" << std::setw(12) << "rhs_evals" << std::setw(10) << "steps" << "wall_s\n";
   for (const auto& r : rows)
     if (r.skipped)
-      std::cout << std::left << std::setw(40) << r.table << std::setw(12) << r.step_or_tol
+      std::cout << std::left << std::setw(tw) << r.table << std::setw(12) << r.step_or_tol
                 << "skipped (--max-wall)\n";
     else
-      std::cout << std::left << std::setw(40) << r.table << std::setw(12) << r.step_or_tol << std::setw(14)
+      std::cout << std::left << std::setw(tw) << r.table << std::setw(12) << r.step_or_tol << std::setw(14)
                 << r.error << std::setw(12) << r.rhs_evals << std::setw(10) << r.steps << r.wall_s << "\n";
   std::cout << "wrote " << (s.output_dir / "work_precision.csv").string() << " and .png\n";
   return 0;
