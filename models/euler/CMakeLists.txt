@@ -3,7 +3,7 @@
 dela_add_module(euler
   SOURCES boundary_conditions.cpp mesh_motion.cpp initial_conditions.cpp euler_model.cpp
           euler_rhs.cpp residual_smoothing.cpp euler_config.cpp euler_output.cpp euler_transient.cpp euler_steady.cpp
-          euler_mesh_study.cpp distributed_mesh.cpp distributed_transient.cpp
+          euler_mesh_study.cpp distributed_mesh.cpp distributed_transient.cpp distributed_steady.cpp
           register.cpp
   LIBS dela_fem dela_parallel)
 target_compile_definitions(dela_euler PRIVATE DELA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
@@ -12,5 +12,5 @@ if(OpenMP_CXX_FOUND)
 endif()
 # Distributed runs (issue 15): the model on a METIS partition with MPI halo exchanges.
 if(DELA_MPI)
-  target_sources(dela_euler PRIVATE distributed_model.cpp distributed_config.cpp)
+  target_sources(dela_euler PRIVATE distributed_model.cpp distributed_config.cpp distributed_output.cpp)
 endif()

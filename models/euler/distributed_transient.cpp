@@ -2,7 +2,8 @@
 // transient driver (history.csv of the global totals and forces, rank 0 writing), the summary
 // of the final state, and the flow files of the serial run: the final state is gathered on
 // rank 0, which builds the serial model of the same case for them (flow.vtu, wall_cp.csv, the
-// cp cuts), so they are the serial writers' files, one VTU and no pieces.
+// cp cuts), so they are the serial writers' files; with [euler] vtu = pieces the ranks write
+// flow.pvtu and its pieces instead of flow.vtu (distributed_output.hpp).
 #include "core/errors.hpp"
 #include "core/transient.hpp"
 #include "euler/euler_analyses.hpp"
@@ -10,6 +11,7 @@
 #include "euler/euler_output.hpp"
 #ifdef DELA_MPI
 #include "euler/distributed_model.hpp"
+#include "euler/distributed_steady.hpp"
 #endif
 
 namespace dela::euler {
@@ -22,13 +24,15 @@ void run_distributed_transient(AnalysisContext& ctx, Model& m) {
   ctx.result.summary["rhs_evals"] = double(r.stats.rhs_evals);
   if (!r.y.empty()) {
     if (!r.failed) d.summarize(r.t_reached, r.y, ctx.result.summary);
-    const std::vector<double> y = d.gather_on_rank0(r.y);  // collective; empty off rank 0
-    if (ctx.out.enabled()) {
-      const auto e = make_euler_model(ctx.cfg);
-      if (!r.failed) write_cp_cuts(*e, r.t_reached, y, ctx.cfg, ctx.out, ctx.result.summary);
-      write_flow_vtu(*e, r.t_reached, y, ctx.out, "flow.vtu");
-      if (e->has_walls()) ctx.out.write("wall_cp.csv", wall_cp_csv(*e, r.t_reached, y));
-    }
+    with_global_state(ctx.cfg, d, r.t_reached, r.y, ctx.out,
+                      [&](const EulerModel& e, std::span<const double> y, bool flow_vtu) {
+                        if (!ctx.out.enabled()) return;
+                        if (!r.failed)
+                          write_cp_cuts(e, r.t_reached, y, ctx.cfg, ctx.out, ctx.result.summary);
+                        if (flow_vtu) write_flow_vtu(e, r.t_reached, y, ctx.out, "flow.vtu");
+                        if (e.has_walls())
+                          ctx.out.write("wall_cp.csv", wall_cp_csv(e, r.t_reached, y));
+                      });
   }
   plot_history(ctx, r.history, d.has_walls());
   if (r.failed) throw SolverError(r.failure, r.t_reached);

@@ -1,3 +1,4 @@
+#include "euler/distributed_output.hpp"
 #include "euler/euler_config.hpp"
 
 #include <cmath>
@@ -220,6 +221,7 @@ void declare_euler_options(Schema& s) {
   declare_options<MeshOptions>(s);
   declare_options<BoundaryOptions>(s);
   declare_options<CutOptions>(s);  // euler_output.hpp
+  declare_options<VtuOptions>(s);  // distributed_output.hpp
   s.retire_section("mesh", "euler_mesh");
   s.retire_section("euler.boundary", "euler_boundary");
 }

@@ -48,6 +48,13 @@ Flow flow_at(const EulerModel& m, double t, std::span<const double> y) {
 void write_flow_vtu(const EulerModel& m, double t, std::span<const double> y, const OutputDir& out,
                     const std::string& name) {
   if (!out.enabled()) return;
+  std::vector<double> x;
+  const auto fields = flow_fields(m, t, y, x);
+  out.write(name, fem::simplex_vtu_text(m.mesh(), x, fields));
+}
+
+std::vector<fem::SimplexField> flow_fields(const EulerModel& m, double t, std::span<const double> y,
+                                           std::vector<double>& x_out) {
   const Flow fl = flow_at(m, t, y);
   const int d = fl.d, nv = fl.nv;
   const double g = fl.g;
@@ -76,7 +83,8 @@ void write_flow_vtu(const EulerModel& m, double t, std::span<const double> y, co
   }
   std::vector<fem::SimplexField> fields = {rho, vel, p, mach, cp, ent};
   if (m.setup().motion.kind != "none") fields.push_back(mv);
-  out.write(name, fem::simplex_vtu_text(mesh, x, fields));
+  x_out = x;
+  return fields;
 }
 
 std::string wall_cp_csv(const EulerModel& m, double t, std::span<const double> y) {

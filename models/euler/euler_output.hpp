@@ -28,11 +28,15 @@
 
 #include "core/output.hpp"
 #include "euler/euler_model.hpp"
+#include "fem/simplex_vtu.hpp"
 
 namespace dela::euler {
 
 void write_flow_vtu(const EulerModel& m, double t, std::span<const double> y, const OutputDir& out,
                     const std::string& name);
+// The point fields of flow.vtu (per geometric node of m.mesh()) and the node positions x.
+std::vector<fem::SimplexField> flow_fields(const EulerModel& m, double t, std::span<const double> y,
+                                           std::vector<double>& x);
 // Cp at every wall node: x (dim columns) and Cp, sorted by x. Columns "x", "y"[, "z"], "Cp".
 std::string wall_cp_csv(const EulerModel& m, double t, std::span<const double> y);
 

@@ -18,6 +18,7 @@
 #include "core/interrupt.hpp"
 #include "core/options.hpp"
 #include "core/plot.hpp"
+#include "euler/distributed_steady.hpp"
 #include "euler/euler_analyses.hpp"
 #include "euler/euler_output.hpp"
 #include "euler/residual_smoothing.hpp"
@@ -27,10 +28,13 @@ namespace dela::euler {
 namespace {
 
 // The model's rhs scaled by the local time steps (a function of the state: no hidden history).
+// M: EulerModel, or DistributedEulerModel on MPI ranks (distributed_steady.hpp).
+template <class M>
 class LocalTimeStepping final : public Model {
  public:
-  LocalTimeStepping(EulerModel& m, double irs_eps, int irs_sweeps)
+  LocalTimeStepping(M& m, double irs_eps, int irs_sweeps)
       : m_(m), irs_eps_(irs_eps), irs_sweeps_(irs_sweeps) {}
+  std::optional<StateDistribution> distribution() const override { return m_.distribution(); }
   const StateLayout& layout() const override { return m_.layout(); }
   void initial_state(std::span<double> y0) const override { m_.initial_state(y0); }
   void rhs(double t, std::span<const double> y, std::span<double> f) override {
@@ -50,7 +54,7 @@ class LocalTimeStepping final : public Model {
       const auto V = m_.volume_block().view(y);
       for (std::size_t i = 0; i < b.count; ++i)
         for (std::size_t k = 0; k < nv; ++k) f[b.index(i, k)] /= V[i];
-      smooth_residual(m_.graph(), int(nv), irs_eps_, irs_sweeps_, b.view(f), irs_work_);
+      smooth_change(m_, int(nv), irs_eps_, irs_sweeps_, b.view(f), irs_work_);
       for (std::size_t i = 0; i < b.count; ++i)
         for (std::size_t k = 0; k < nv; ++k) f[b.index(i, k)] *= V[i];
     }
@@ -58,13 +62,14 @@ class LocalTimeStepping final : public Model {
   double stable_step(double, std::span<const double>) const override { return 1.0; }
 
  private:
-  EulerModel& m_;
+  M& m_;
   double irs_eps_;
   int irs_sweeps_;
   std::vector<double> dt_, irs_work_;
 };
 
-double density_residual(EulerModel& m, std::span<const double> y, std::vector<double>& f) {
+template <class M>
+double density_residual(M& m, std::span<const double> y, std::vector<double>& f) {
   f.resize(y.size());
   m.rhs(0.0, y, f);
   const auto b = m.fluid_block();
@@ -74,7 +79,7 @@ double density_residual(EulerModel& m, std::span<const double> y, std::vector<do
     const double r = f[b.index(i, 0)] / V[i];
     s += r * r;
   }
-  return std::sqrt(s / double(b.count));
+  return std::sqrt(global_sum(m, s) / global_sum(m, double(b.count)));
 }
 
 }  // namespace
@@ -111,8 +116,8 @@ void declare_steady_options(Schema& s) {
 namespace {
 
 // convergence.csv/.png, flow.vtu and wall_cp.csv of the state reached.
-void write_steady_outputs(AnalysisContext& ctx, EulerModel& e, const std::vector<double>& y, Table& hist,
-                          const std::string& reason) {
+void write_steady_outputs(AnalysisContext& ctx, const EulerModel& e, std::span<const double> y, Table& hist,
+                          const std::string& reason, bool flow_vtu) {
   if (ctx.out.enabled()) {
     hist.notes.push_back("stop: " + reason);
     ctx.out.write("convergence.csv", hist.csv());
@@ -124,19 +129,17 @@ void write_steady_outputs(AnalysisContext& ctx, EulerModel& e, const std::vector
     for (std::size_t j = 1; j < 5; ++j)
       if (j == 1 || e.has_walls()) p.series.push_back({hist.columns[j], itc, hist.column(j), "-"});
     plot_png(ctx.out.file("convergence.png"), p);
-    write_flow_vtu(e, 0.0, y, ctx.out, "flow.vtu");
+    if (flow_vtu) write_flow_vtu(e, 0.0, y, ctx.out, "flow.vtu");
     if (e.has_walls()) ctx.out.write("wall_cp.csv", wall_cp_csv(e, 0.0, y));
   }
 }
 
-}  // namespace
-
-void run_euler_steady(AnalysisContext& ctx) {
-  auto model = ctx.make_model();
-  EulerModel& e = as_euler(*model);
+template <class M>
+void run_steady(AnalysisContext& ctx, M& e) {
   const Config& c = ctx.cfg;
   const auto o = read_options<SteadyOptions>(c);
-  LocalTimeStepping lts(e, o.irs_epsilon, o.irs_sweeps);
+  check_distributed_smoothing(c, e, o.irs_epsilon, o.irs_sweeps);
+  LocalTimeStepping<M> lts(e, o.irs_epsilon, o.irs_sweeps);
   const long max_it = o.max_iterations, window = o.force_window, every = o.check_every;
   const double drop = o.residual_drop, ftol = o.force_tol;
   // [integrator] belongs to the integrators (not visible to models): read by key.
@@ -219,14 +222,26 @@ void run_euler_steady(AnalysisContext& ctx) {
   s["log10_residual"] = std::log10(std::max(rel, 1e-300));
   s["converged"] = converged ? 1.0 : 0.0;
   e.summarize(0.0, y, s);
-  write_cp_cuts(e, 0.0, y, ctx.cfg, ctx.out, s);
-  write_steady_outputs(ctx, e, y, hist, stop_signal ? "interrupted" : reason);
+  with_global_state(c, e, 0.0, y, ctx.out, [&](const EulerModel& se, std::span<const double> yg, bool flow_vtu) {
+    write_cp_cuts(se, 0.0, yg, ctx.cfg, ctx.out, s);
+    write_steady_outputs(ctx, se, yg, hist, stop_signal ? "interrupted" : reason, flow_vtu);
+  });
   if (stop_signal) throw Interrupted(stop_signal, ctx.result.t_reached);
   if (ctx.result.failed) throw SolverError(ctx.result.failure, ctx.result.t_reached);
   if (!converged)
     throw SolverError("euler.steady: not converged in " + std::to_string(max_it) + " iterations (log10 residual " +
                           std::to_string(std::log10(std::max(rel, 1e-300))) + ")",
                       double(max_it));
+}
+
+}  // namespace
+
+void run_euler_steady(AnalysisContext& ctx) {
+  auto model = ctx.make_model();
+#ifdef DELA_MPI
+  if (model->distribution()) return run_steady(ctx, dynamic_cast<DistributedEulerModel&>(*model));
+#endif
+  run_steady(ctx, as_euler(*model));
 }
 
 }  // namespace dela::euler

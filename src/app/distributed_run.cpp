@@ -24,9 +24,9 @@ std::vector<std::string> distributed_run_problems(const Config& cfg, const Analy
   if (!w) return {};
   const std::string ranks = "mpirun with " + std::to_string(w->size()) + " ranks: ";
   std::vector<std::string> p;
-  if (analysis.name != "transient" && analysis.name != "euler.transient")
+  if (analysis.name != "transient" && analysis.name != "euler.transient" && analysis.name != "euler.steady")
     p.push_back(cfg.origin("case.analysis") + ": case.analysis: " + ranks + "analysis '" + analysis.name +
-                "' is not distributed (allowed: transient, euler.transient); run it without mpirun");
+                "' is not distributed (allowed: transient, euler.transient, euler.steady); run it without mpirun");
   else if (model && !model->distribution())
     p.push_back(cfg.origin("case.model") + ": case.model: " + ranks + "model '" + cfg.text("case.model") +
                 "' is not distributed (distributed: euler); run it without mpirun");

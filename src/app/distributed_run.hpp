@@ -2,8 +2,9 @@
 // process sees none of it): rank 0 alone writes the output folder, every check that can fail
 // on one rank is agreed by all, and what a distributed run cannot do yet is refused up front
 // with one line: a model without a distributed form, an analysis other than transient /
-// euler.transient. Checkpoints are per rank (core/transient.hpp checkpoint_piece): every rank
-// writes and restarts from its own piece, on the rank count that wrote them only.
+// euler.transient / euler.steady. Checkpoints are per rank (core/transient.hpp
+// checkpoint_piece): every rank writes and restarts from its own piece, on the rank count that
+// wrote them only.
 #pragma once
 
 #include <filesystem>

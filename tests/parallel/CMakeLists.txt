@@ -31,6 +31,24 @@ if(DELA_MPI)
                        --run.t_end=0.05 --run.output_dt=0.025 --integrator.dt=0.001
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       set_tests_properties(mpi_dela_run_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
+      # euler.steady on ranks: a converged run stops at the serial iteration with the serial
+      # files (flow.pvtu pieces holding every serial cell once); 40 pseudo-steps with consistent
+      # mass and residual smoothing (both exchange inside the step) stop at max_iterations
+      # (exit 2 on both) with the serial summary to 1e-12.
+      add_test(NAME mpi_steady_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/euler_wedge.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_steady_np${np} --euler_mesh.h=0.1
+                       --euler_steady.residual_drop=1e-3 --euler.vtu=pieces
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      add_test(NAME mpi_steady_smoothed_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/euler_wedge.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_steady_smoothed_np${np} --euler_mesh.h=0.1
+                       --euler_steady.max_iterations=40 --euler_steady.residual_drop=1e-12 --euler.mass=consistent
+                       --euler_steady.irs_epsilon=0.5 --euler_steady.irs_sweeps=2 --integrator.cfl=2.5
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(mpi_steady_np${np} mpi_steady_smoothed_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
       # Per-rank checkpoints: a restart on N ranks equals the uninterrupted N-rank run (bit for
       # bit, fixed-step multistage scheme), and a checkpoint of another rank count is refused.
       add_test(NAME mpi_restart_np${np}

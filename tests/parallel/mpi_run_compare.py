@@ -3,10 +3,13 @@
 
 usage: mpi_run_compare.py DELA MPIEXEC NP CASE WORKDIR [--override ...]   (CASE's folder holds euler_vortex.cfg)
 
-Checks: the same files; history.csv, wall_cp.csv, flow.vtu and summary.json agree number by
+Checks: the same exit code (0, or 2 for a steady run stopped at max_iterations) and files;
+history.csv, convergence.csv (but its wall-clock column), wall_cp.csv, flow.vtu agree number by
 number to 1e-11 relative (the files print 12 significant digits, so two runs whose sums differ
-only in order can differ in the last printed digit); then bad input (more ranks than mesh
-nodes) exits 1 with one error line and writes nothing.
+only in order can differ in the last printed digit), summary.json (17 digits) to 1e-12, so a
+steady run stops at the same iteration; with --euler.vtu=pieces, flow.pvtu's pieces hold every
+cell of the serial flow.vtu once, with its values (mpi_pvtu.py); then bad input (more ranks
+than mesh nodes) exits 1 with one error line and writes nothing.
 """
 import json, os, re, shutil, subprocess, sys
 
@@ -18,10 +21,11 @@ shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 ser, par = os.path.join(work, "serial"), os.path.join(work, "mpi")
 args = ["run", case, "--no-plots", "--quiet", "--euler.threads=1"] + overrides
-subprocess.run([dela] + args + ["--output", ser], env=env, check=True)
-subprocess.run(mpi + [dela] + args + ["--output", par], env=env, check=True)
-
+rc_ser = subprocess.run([dela] + args + ["--output", ser], env=env).returncode
+rc_par = subprocess.run(mpi + [dela] + args + ["--output", par], env=env).returncode
 failures = []
+if rc_ser not in (0, 2) or rc_par != rc_ser:
+    failures.append(f"exit {rc_ser} serial, {rc_par} with {nranks} ranks")
 NUM = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
 
 
@@ -39,16 +43,34 @@ def compare_numbers(name, a, b):
         failures.append(f"{name}: worst relative difference {worst:.3g} > 1e-11")
 
 
+def without_wall_clock(text):
+    """convergence.csv without its last column (seconds since the first iteration)."""
+    return "\n".join(l if l.startswith("#") else l.rsplit(",", 1)[0] for l in text.splitlines())
+
+
+pieces = "--euler.vtu=pieces" in overrides
 files = sorted(f for f in os.listdir(ser) if f != "run_info.json")
-if sorted(f for f in os.listdir(par) if f != "run_info.json") != files:
-    failures.append(f"files differ: {files} vs {sorted(os.listdir(par))}")
-for f in ("history.csv", "wall_cp.csv", "flow.vtu"):
-    if f in files:
-        compare_numbers(f, open(os.path.join(ser, f)).read(), open(os.path.join(par, f)).read())
+expected = files
+if pieces:
+    expected = sorted([f for f in files if f != "flow.vtu"] + ["flow.pvtu"] + [f"flow_{r}.vtu" for r in range(int(nranks))])
+if sorted(f for f in os.listdir(par) if f != "run_info.json") != expected:
+    failures.append(f"files differ: {expected} vs {sorted(os.listdir(par))}")
+for f in ("history.csv", "convergence.csv", "wall_cp.csv", "flow.vtu"):
+    if f in files and os.path.exists(os.path.join(par, f)):
+        a, b = open(os.path.join(ser, f)).read(), open(os.path.join(par, f)).read()
+        if f == "convergence.csv":
+            a, b = without_wall_clock(a), without_wall_clock(b)
+        compare_numbers(f, a, b)
+if pieces and "flow.vtu" in files:
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import mpi_pvtu
+    failures += mpi_pvtu.compare(os.path.join(ser, "flow.vtu"), os.path.join(par, "flow.pvtu"))
 s, p = (json.load(open(os.path.join(d, "summary.json"))) for d in (ser, par))
 for k, v in s.items():
-    if isinstance(v, float) and k not in ("wall_s",):
-        if abs(v - p[k]) > 1e-11 * max(abs(v), 1.0) and not (k == "totals_change_rel" and abs(v - p[k]) < 1e-14):
+    if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("wall_s",):
+        if k not in p:
+            failures.append(f"summary.json {k}: missing with {nranks} ranks")
+        elif abs(v - p[k]) > 1e-12 * max(abs(v), 1.0) and not (k == "totals_change_rel" and abs(v - p[k]) < 1e-14):
             failures.append(f"summary.json {k}: {v} serial, {p[k]} with {nranks} ranks")
 
 # More ranks than nodes (the periodic square at h = 8 has 7): exit 1, one line, nothing written.
