@@ -1,12 +1,16 @@
 // Strong scaling of the distributed Euler rhs (issue 15; built with -DDELA_MPI=ON), all in ONE
 // invocation so that a loaded machine slows every configuration alike:
 //   mpirun -np 2 build-mpi/bin/bench_euler_mpi_scaling [evals=10] [FILE.geo H]   (default: box 30)
-// measures, on the same mesh (fixed and deforming):
-//   1 rank  x 1 thread   rank 0 alone (MPI_COMM_SELF; the other ranks sleep, not spin)
-//   1 rank  x 2 threads  the same with 2 OpenMP threads
-//   N ranks x 1 thread   the METIS partition over every rank
-// and prints wall µs per (global) node per rhs, the ratios, and per rank the owned and ghost
-// dofs, neighbour count, messages and halo bytes per rhs evaluation.
+// measures, on the same mesh (fixed and deforming), as threads x ranks:
+//   1x1   rank 0 alone, 1 thread (MPI_COMM_SELF; the other ranks sleep, not spin)
+//   2x1   rank 0 alone, 2 OpenMP threads
+//   1xN   the METIS partition over every rank, 1 thread each (1x2 under mpirun -np 2)
+// and prints wall µs per (global) node per rhs, the speed-ups over 1x1, and per rank the owned
+// and ghost dofs, neighbour count, messages and halo bytes per rhs evaluation and per step: a
+// step of the native 4-stage scheme is 4 rhs evaluations; a euler.steady pseudo-step is 4
+// rhs evaluations and 4 local-time-step evaluations, each with one exchange of the state.
+// The 100k-node M6 mesh of the README's scaling note:
+//   mpirun -np 2 build-mpi/bin/bench_euler_mpi_scaling 10 input/onera_m6.geo 0.88
 #include <mpi.h>
 
 #include <chrono>
@@ -53,11 +57,14 @@ double time_rhs(const EulerSetup& s, const parallel::Communicator& comm, int eva
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / evals;
   if (halo_bytes) {
     *halo_bytes = m.halo_bytes_per_rhs();
+    const long state = parallel::Communicator::exchange_bytes(m.part().plan, m.nvar() + 1);
     const auto& p = m.part().plan;
     for (int r = 0; r < comm.size(); ++r) {
       if (r == comm.rank())
-        std::printf("    rank %d: %d owned, %d ghost dofs (ring 1+2), %zu neighbours, %zu messages and %ld halo bytes per rhs\n",
-                    r, p.n_owned, p.n_ghost(), p.neighbours.size(), p.neighbours.size(), *halo_bytes);
+        std::printf("    rank %d: %d owned, %d ghost dofs (ring 1+2), %zu neighbours, %zu messages and %ld halo "
+                    "bytes per rhs; per step %ld (native 4-stage), %ld (euler.steady)\n",
+                    r, p.n_owned, p.n_ghost(), p.neighbours.size(), p.neighbours.size(), *halo_bytes,
+                    4 * *halo_bytes, 4 * (*halo_bytes + state));
       std::fflush(stdout);
       MPI_Barrier(comm.comm());
     }
@@ -124,11 +131,12 @@ int main(int argc, char** argv) {
     const double par = time_rhs(s, world, evals, &bytes);
     const long total_bytes = world.sum(bytes);
     if (world.rank() == 0) {
-      std::printf("  motion %-11s 1 rank x 1 thread %.3f us/node/rhs, 1 x 2 threads %.3f (speed-up %.2f), %d ranks x 1 thread %.3f (speed-up %.2f)\n",
+      std::printf("  motion %-11s threads x ranks: 1x1 %.3f us/node/rhs, 2x1 %.3f (speed-up %.2f), 1x%d %.3f "
+                  "(speed-up %.2f)\n",
                   motion, 1e6 * solo1 / nodes, 1e6 * solo2 / nodes, solo1 / solo2, world.size(), 1e6 * par / nodes,
                   solo1 / par);
-      std::printf("    halo: %ld bytes per rhs over all ranks (%.2f bytes per node)\n", total_bytes,
-                  double(total_bytes) / nodes);
+      std::printf("    halo: %ld bytes per rhs over all ranks (%.2f bytes per node), %ld per native 4-stage step\n",
+                  total_bytes, double(total_bytes) / nodes, 4 * total_bytes);
     }
   }
   return 0;
