@@ -82,6 +82,15 @@ lines = [l for l in r.stderr.splitlines() if l.startswith("dela:")]
 if r.returncode != 1 or len(lines) != 1 or "ranks for a mesh of" not in lines[0] or os.path.exists(bad):
     failures.append(f"more ranks than nodes: exit {r.returncode}, dela lines {lines}")
 
+# euler.steady: more residual-smoothing sweeps than ghost rings: exit 1, one line, the folder empty.
+if any(o.startswith("--euler_steady.") for o in overrides):
+    bad = os.path.join(work, "bad_sweeps")
+    r = subprocess.run(mpi + [dela] + args + ["--output", bad, "--euler_steady.irs_epsilon=0.5",
+                                              "--euler_steady.irs_sweeps=3"], env=env, capture_output=True, text=True)
+    lines = [l for l in r.stderr.splitlines() if l.startswith("dela:")]
+    if r.returncode != 1 or len(lines) != 1 or "irs_sweeps: at most 2" not in lines[0] or (os.path.exists(bad) and os.listdir(bad)):
+        failures.append(f"irs_sweeps = 3 on ranks: exit {r.returncode}, dela lines {lines}")
+
 for f in failures:
     print("FAIL:", f)
 sys.exit(1 if failures else 0)
