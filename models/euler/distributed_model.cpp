@@ -107,6 +107,11 @@ void DistributedEulerModel::local_time_steps(double t, std::span<const double> y
   dt.resize(std::size_t(part_.plan.n_owned));  // the owned dofs come first
 }
 
+void DistributedEulerModel::local_time_steps_after_rhs(double t, std::vector<double>& dt) const {
+  parallel::all_or_none(comm_, [&] { local_->local_time_steps(t, y_local_, dt); });
+  dt.resize(std::size_t(part_.plan.n_owned));
+}
+
 double DistributedEulerModel::stable_step(double t, std::span<const double> y) const {
   std::vector<double> dt;
   local_time_steps(t, y, dt);

@@ -63,6 +63,9 @@ class DistributedEulerModel final : public Model {
   std::span<const double> local_state(std::span<const double> y) const;
   // Local time step of every owned dof (CFL 1).
   void local_time_steps(double t, std::span<const double> y, std::vector<double>& dt) const;
+  // The same at the y of the last rhs evaluation, without another halo exchange (euler.steady
+  // scales each rhs by these: one exchange per stage instead of two).
+  void local_time_steps_after_rhs(double t, std::vector<double>& dt) const;
   Forces forces(double t, std::span<const double> y) const;
   // On rank 0: the whole state in the serial model's layout (global dof order), gathered from
   // the ranks' owned values; empty on the other ranks. For output, not for the time loop.

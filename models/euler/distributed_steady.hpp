@@ -2,6 +2,8 @@
 // with DistributedEulerModel, for both: the driver is one template over the model, so a run on
 // MPI ranks takes the serial iteration, stop tests and files (issue 15).
 //   global_sum         the density residual's sum and count over all dofs (serial: itself);
+//   steps_after_rhs    the local time steps at the y of the rhs just evaluated (on ranks: no
+//                      second exchange of the same state);
 //   smooth_change      implicit residual smoothing of the owned change (residual_smoothing.hpp):
 //                      on ranks, one exchange of the change fills both ghost rings, and then
 //                      the serial sweeps on the local graph are exact at the owned dofs for up
@@ -32,6 +34,9 @@ using GlobalStateWriter =
     std::function<void(const EulerModel&, std::span<const double>, bool flow_vtu)>;
 
 inline double global_sum(const EulerModel&, double v) { return v; }
+inline void steps_after_rhs(const EulerModel& m, double t, std::span<const double> y, std::vector<double>& dt) {
+  m.local_time_steps(t, y, dt);
+}
 inline void smooth_change(const EulerModel& m, int nv, double eps, int sweeps, std::span<double> r,
                           std::vector<double>& work) {
   smooth_residual(m.graph(), nv, eps, sweeps, r, work);
@@ -43,6 +48,9 @@ inline void with_global_state(const Config&, const EulerModel& m, double, std::s
 
 #ifdef DELA_MPI
 double global_sum(const DistributedEulerModel& m, double v);
+inline void steps_after_rhs(const DistributedEulerModel& m, double t, std::span<const double>, std::vector<double>& dt) {
+  m.local_time_steps_after_rhs(t, dt);
+}
 // r: the owned rows (nv values per owned dof). sweeps <= kGhostRings (check_distributed_smoothing).
 void smooth_change(const DistributedEulerModel& m, int nv, double eps, int sweeps,
                    std::span<double> r, std::vector<double>& work);

@@ -43,7 +43,7 @@ class LocalTimeStepping final : public Model {
   bool has_freezable_part() const override { return m_.has_freezable_part(); }
   void rhs_staged(double t, std::span<const double> y, std::span<double> f, FreezeMode mode) override {
     m_.rhs_staged(t, y, f, mode);
-    m_.local_time_steps(t, y, dt_);
+    steps_after_rhs(m_, t, y, dt_);
     const auto b = m_.fluid_block();
     const std::size_t nv = b.components;
     for (std::size_t i = 0; i < b.count; ++i)

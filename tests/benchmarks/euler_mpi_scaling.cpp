@@ -7,8 +7,7 @@
 //   1xN   the METIS partition over every rank, 1 thread each (1x2 under mpirun -np 2)
 // and prints wall µs per (global) node per rhs, the speed-ups over 1x1, and per rank the owned
 // and ghost dofs, neighbour count, messages and halo bytes per rhs evaluation and per step: a
-// step of the native 4-stage scheme is 4 rhs evaluations; a euler.steady pseudo-step is 4
-// rhs evaluations and 4 local-time-step evaluations, each with one exchange of the state.
+// step of the native 4-stage scheme (transient or euler.steady) is 4 rhs evaluations.
 // The 100k-node M6 mesh of the README's scaling note:
 //   mpirun -np 2 build-mpi/bin/bench_euler_mpi_scaling 10 input/onera_m6.geo 0.88
 #include <mpi.h>
@@ -57,14 +56,13 @@ double time_rhs(const EulerSetup& s, const parallel::Communicator& comm, int eva
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / evals;
   if (halo_bytes) {
     *halo_bytes = m.halo_bytes_per_rhs();
-    const long state = parallel::Communicator::exchange_bytes(m.part().plan, m.nvar() + 1);
     const auto& p = m.part().plan;
     for (int r = 0; r < comm.size(); ++r) {
       if (r == comm.rank())
         std::printf("    rank %d: %d owned, %d ghost dofs (ring 1+2), %zu neighbours, %zu messages and %ld halo "
-                    "bytes per rhs; per step %ld (native 4-stage), %ld (euler.steady)\n",
+                    "bytes per rhs, %ld per native 4-stage step\n",
                     r, p.n_owned, p.n_ghost(), p.neighbours.size(), p.neighbours.size(), *halo_bytes,
-                    4 * *halo_bytes, 4 * (*halo_bytes + state));
+                    4 * *halo_bytes);
       std::fflush(stdout);
       MPI_Barrier(comm.comm());
     }
