@@ -3,11 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "core/errors.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace dela::fem {
 
@@ -35,6 +40,98 @@ bool solve_small(int d, const double* M, const double* r, double* l) {
   return true;
 }
 
+// Exact K-nearest search among a set of points (a k-d tree with bounding boxes). "Nearest" is
+// the order of (squared distance, id), so ties go to the lower id and the answer is the one a
+// brute-force scan in id order gives. The squared distance is summed over the coordinates in
+// order, as the scan does, and a box is skipped only if its distance is strictly larger than
+// the K-th best: a point on a box face has a distance >= the box's (rounding is monotone).
+class NearestPoints {
+ public:
+  using Hit = std::pair<double, int>;  // (squared distance, id)
+
+  // Points id = 0..n-1 at x[d * pos[id]]: `pos` maps ids to node numbers.
+  NearestPoints(const double* x, int d, std::vector<int> pos) : x_(x), d_(d), pos_(std::move(pos)) {
+    ids_.resize(pos_.size());
+    for (std::size_t i = 0; i < ids_.size(); ++i) ids_[i] = int(i);
+    if (!ids_.empty()) build(0, int(ids_.size()));
+  }
+
+  // The min(K, n) nearest points to q, nearest first, in `best`.
+  void query(const double* q, std::size_t K, std::vector<Hit>& best) const {
+    best.clear();
+    if (!boxes_.empty()) search(0, q, K, best);
+  }
+
+ private:
+  struct Box {
+    int lo, hi, left = -1, right = -1;  // ids_[lo, hi); children (leaves: -1)
+    double min[3], max[3];
+  };
+  static constexpr int kLeaf = 8;
+
+  const double* at(int id) const { return x_ + std::size_t(d_) * std::size_t(pos_[std::size_t(id)]); }
+
+  int build(int lo, int hi) {
+    Box b;
+    b.lo = lo, b.hi = hi;
+    for (int k = 0; k < d_; ++k) b.min[k] = INFINITY, b.max[k] = -INFINITY;
+    for (int i = lo; i < hi; ++i)
+      for (int k = 0; k < d_; ++k) {
+        const double c = at(ids_[std::size_t(i)])[k];
+        b.min[k] = std::min(b.min[k], c), b.max[k] = std::max(b.max[k], c);
+      }
+    const int me = int(boxes_.size());
+    boxes_.push_back(b);
+    if (hi - lo <= kLeaf) return me;
+    int axis = 0;
+    for (int k = 1; k < d_; ++k)
+      if (b.max[k] - b.min[k] > b.max[axis] - b.min[axis]) axis = k;
+    const int mid = lo + (hi - lo) / 2;
+    std::nth_element(ids_.begin() + lo, ids_.begin() + mid, ids_.begin() + hi,
+                     [&](int a, int c) { return at(a)[axis] < at(c)[axis]; });
+    const int l = build(lo, mid), r = build(mid, hi);
+    boxes_[std::size_t(me)].left = l, boxes_[std::size_t(me)].right = r;
+    return me;
+  }
+
+  double box_distance(const Box& b, const double* q) const {
+    double r2 = 0;
+    for (int k = 0; k < d_; ++k) {
+      const double g = q[k] < b.min[k] ? b.min[k] - q[k] : (q[k] > b.max[k] ? q[k] - b.max[k] : 0.0);
+      r2 += g * g;
+    }
+    return r2;
+  }
+
+  void search(int node, const double* q, std::size_t K, std::vector<Hit>& best) const {
+    const Box& b = boxes_[std::size_t(node)];
+    if (b.left < 0) {
+      for (int i = b.lo; i < b.hi; ++i) {
+        const int id = ids_[std::size_t(i)];
+        const double* p = at(id);
+        double r2 = 0;
+        for (int k = 0; k < d_; ++k) r2 += (p[k] - q[k]) * (p[k] - q[k]);
+        const Hit h{r2, id};
+        if (best.size() < K || h < best.back()) {
+          if (best.size() == K) best.pop_back();
+          best.insert(std::upper_bound(best.begin(), best.end(), h), h);
+        }
+      }
+      return;
+    }
+    const int c[2] = {b.left, b.right};
+    const double dc[2] = {box_distance(boxes_[std::size_t(c[0])], q), box_distance(boxes_[std::size_t(c[1])], q)};
+    const int first = dc[1] < dc[0] ? 1 : 0;
+    for (int s : {first, 1 - first})
+      if (best.size() < K || !(dc[s] > best.back().first)) search(c[s], q, K, best);
+  }
+
+  const double* x_;
+  int d_;
+  std::vector<int> pos_, ids_;
+  std::vector<Box> boxes_;
+};
+
 }  // namespace
 
 SpringMesh::SpringMesh(const SimplexMesh& m, std::vector<int> node_class, SpringMeshOptions o)
@@ -56,10 +153,10 @@ SpringMesh::SpringMesh(const SimplexMesh& m, std::vector<int> node_class, Spring
     }
   }
   if (pres_.empty()) throw std::invalid_argument("spring mesh: no prescribed node");
-  if (o_.sweeps < 0 || o_.guess_neighbours < 1)
-    throw std::invalid_argument("spring mesh: sweeps >= 0 and guess_neighbours >= 1 required");
+  if (o_.sweeps < 0 || o_.guess_neighbours < 1 || o_.threads < 0)
+    throw std::invalid_argument("spring mesh: sweeps >= 0, guess_neighbours >= 1 and threads >= 0 required");
 
-  // Node adjacency from the cells (each pair once per node).
+  // Node adjacency from the cells (each pair once per node, sorted).
   std::vector<std::vector<int>> adj(nn);
   const int nc = m.nodes_per_cell();
   for (std::size_t c = 0; c < m.num_cells(); ++c) {
@@ -75,34 +172,44 @@ SpringMesh::SpringMesh(const SimplexMesh& m, std::vector<int> node_class, Spring
     nbr_.insert(nbr_.end(), l.begin(), l.end());
     nbr_ptr_.push_back(int(nbr_.size()));
   }
+  w_.assign(nbr_.size(), 0.0);
+  sw_.assign(free_.size(), 0.0);
 
   // Shepard stencils from the reference positions: the K nearest prescribed nodes of each
-  // class (brute force, once; O(free x prescribed)).
+  // class, one k-d tree per class (ids: the class's prescribed indices in increasing order).
   const std::size_t K = std::size_t(o_.guess_neighbours);
-  guess_ptr_.assign(1, 0);
-  std::vector<std::vector<std::pair<double, int>>> best(static_cast<std::size_t>(num_classes));
-  for (int n : free_) {
-    for (auto& b : best) b.clear();
-    const double* xi = &m.x[std::size_t(n) * d];
-    for (std::size_t p = 0; p < pres_.size(); ++p) {
-      const double* xb = &m.x[std::size_t(pres_[p]) * d];
-      double r2 = 0;
-      for (std::size_t k = 0; k < d; ++k) r2 += (xb[k] - xi[k]) * (xb[k] - xi[k]);
-      auto& b = best[std::size_t(cls_[std::size_t(pres_[p])])];
-      if (b.size() < K || r2 < b.back().first) {
-        if (b.size() == K) b.pop_back();
-        b.insert(std::upper_bound(b.begin(), b.end(), std::make_pair(r2, int(p))), {r2, int(p)});
+  std::vector<std::vector<int>> members(static_cast<std::size_t>(num_classes));  // prescribed indices per class
+  for (std::size_t p = 0; p < pres_.size(); ++p) members[std::size_t(cls_[std::size_t(pres_[p])])].push_back(int(p));
+  std::vector<NearestPoints> trees;
+  for (const auto& mem : members) {
+    std::vector<int> pos(mem.size());
+    for (std::size_t i = 0; i < mem.size(); ++i) pos[i] = pres_[std::size_t(mem[i])];
+    trees.emplace_back(m.x.data(), dim_, std::move(pos));
+    stencil_ += std::min(K, mem.size());
+  }
+  guess_node_.assign(free_.size() * stencil_, 0);
+  guess_w_.assign(free_.size() * stencil_, 0.0);
+  const long nf = long(free_.size());
+#pragma omp parallel num_threads(threads())
+  {
+    std::vector<NearestPoints::Hit> best;
+#pragma omp for schedule(static)
+    for (long f = 0; f < nf; ++f) {
+      const double* xi = &m.x[std::size_t(free_[std::size_t(f)]) * d];
+      int* node = &guess_node_[std::size_t(f) * stencil_];
+      double* w = &guess_w_[std::size_t(f) * stencil_];
+      std::size_t q = 0;
+      double sum = 0;
+      for (std::size_t c = 0; c < trees.size(); ++c) {
+        trees[c].query(xi, K, best);
+        for (const auto& [r2, id] : best) {
+          node[q] = members[c][std::size_t(id)];
+          w[q] = std::pow(std::sqrt(r2), -o_.guess_power);
+          sum += w[q++];
+        }
       }
+      for (std::size_t k = 0; k < stencil_; ++k) w[k] /= sum;
     }
-    double sum = 0;
-    const std::size_t start = guess_w_.size();
-    for (const auto& b : best)
-      for (const auto& [r2, p] : b) {
-        const double w = std::pow(std::sqrt(r2), -o_.guess_power);
-        guess_node_.push_back(p), guess_w_.push_back(w), sum += w;
-      }
-    for (std::size_t k = start; k < guess_w_.size(); ++k) guess_w_[k] /= sum;
-    guess_ptr_.push_back(int(guess_w_.size()));
   }
 
   double mean = 0;
@@ -110,78 +217,159 @@ SpringMesh::SpringMesh(const SimplexMesh& m, std::vector<int> node_class, Spring
   degenerate_measure_ = 1e-12 * mean / double(std::max<std::size_t>(1, m.num_cells()));
 }
 
+int SpringMesh::threads() const {
+#ifdef _OPENMP
+  return o_.threads > 0 ? o_.threads : omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+std::span<const int> SpringMesh::stencil_nodes(std::size_t f) const {
+  return {guess_node_.data() + f * stencil_, stencil_};
+}
+
+std::span<const double> SpringMesh::stencil_weights(std::size_t f) const {
+  return {guess_w_.data() + f * stencil_, stencil_};
+}
+
 void SpringMesh::guess(std::span<const double> v_pres, std::vector<double>& v) const {
   const std::size_t d = std::size_t(dim_);
   if (v_pres.size() != pres_.size() * d)
     throw std::invalid_argument("spring mesh: prescribed velocities of the wrong size");
-  v.assign(m_->num_nodes() * d, 0.0);
+  v.resize(m_->num_nodes() * d);
   for (std::size_t p = 0; p < pres_.size(); ++p)
     for (std::size_t k = 0; k < d; ++k) v[std::size_t(pres_[p]) * d + k] = v_pres[p * d + k];
-  for (std::size_t f = 0; f < free_.size(); ++f) {
-    double* vi = &v[std::size_t(free_[f]) * d];
-    for (int q = guess_ptr_[f]; q < guess_ptr_[f + 1]; ++q)
-      for (std::size_t k = 0; k < d; ++k)
-        vi[k] += guess_w_[std::size_t(q)] * v_pres[std::size_t(guess_node_[std::size_t(q)]) * d + k];
+  const long nf = long(free_.size());
+#pragma omp parallel for schedule(static) num_threads(threads())
+  for (long f = 0; f < nf; ++f) {
+    double* vi = &v[std::size_t(free_[std::size_t(f)]) * d];
+    const int* node = &guess_node_[std::size_t(f) * stencil_];
+    const double* w = &guess_w_[std::size_t(f) * stencil_];
+    double acc[3] = {0, 0, 0};
+    for (std::size_t q = 0; q < stencil_; ++q)
+      for (std::size_t k = 0; k < d; ++k) acc[k] += w[q] * v_pres[std::size_t(node[q]) * d + k];
+    for (std::size_t k = 0; k < d; ++k) vi[k] = acc[k];
   }
 }
 
-void SpringMesh::sweep_weights(const std::vector<double>& x, int i, std::vector<double>& w) const {
-  const std::size_t d = std::size_t(dim_);
-  const double* xi = &x[std::size_t(i) * d];
-  const int b0 = nbr_ptr_[std::size_t(i)], b1 = nbr_ptr_[std::size_t(i) + 1];
-  w.resize(std::size_t(b1 - b0));
-  double M[9] = {0}, b[3] = {0}, lam[3] = {0};
-  for (int q = b0; q < b1; ++q) {
-    const double* xj = &x[std::size_t(nbr_[std::size_t(q)]) * d];
-    double dij[3] = {0, 0, 0}, len2 = 0;
-    for (std::size_t k = 0; k < d; ++k) dij[k] = xj[k] - xi[k], len2 += dij[k] * dij[k];
-    const double kij = 1.0 / std::sqrt(len2);
-    w[std::size_t(q - b0)] = kij;
-    for (std::size_t r = 0; r < d; ++r) {
-      b[r] += kij * dij[r];
-      for (std::size_t s = 0; s < d; ++s) M[r * d + s] += kij * dij[r] * dij[s];
+namespace {
+
+// The two per-evaluation loops, for a compile-time dimension D (the coordinate loops unrolled).
+// Each free node f (node free[f]) reads its CSR neighbours and writes only its own entries.
+struct Adjacency {
+  const int* free;
+  long nf;
+  const int* ptr;
+  const int* nbr;
+};
+
+// w_ij = k_ij (1 + lambda_i . d_ij) for every free i and neighbour j, and their sums.
+template <int D>
+void spring_weights_d(const Adjacency& a, const double* x, bool linear_precision, double* w, double* sw,
+                      int threads) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long f = 0; f < a.nf; ++f) {
+    const std::size_t i = std::size_t(a.free[f]);
+    const double* xi = x + i * D;
+    const int b0 = a.ptr[i], b1 = a.ptr[i + 1];
+    double M[D * D] = {}, b[3] = {}, lam[3] = {};
+    for (int q = b0; q < b1; ++q) {
+      const double* xj = x + std::size_t(a.nbr[q]) * D;
+      double dij[D], len2 = 0;
+      for (int k = 0; k < D; ++k) dij[k] = xj[k] - xi[k], len2 += dij[k] * dij[k];
+      const double kij = 1.0 / std::sqrt(len2);
+      w[q] = kij;
+      for (int r = 0; r < D; ++r) {
+        const double kd = kij * dij[r];
+        b[r] += kd;
+        for (int s = 0; s < D; ++s) M[r * D + s] += kd * dij[s];
+      }
     }
+    const double mb[3] = {-b[0], -b[1], -b[2]};
+    if (linear_precision && solve_small(D, M, mb, lam))  // else (collinear neighbours) plain springs
+      for (int q = b0; q < b1; ++q) {
+        const double* xj = x + std::size_t(a.nbr[q]) * D;
+        double c = 1.0;
+        for (int k = 0; k < D; ++k) c += lam[k] * (xj[k] - xi[k]);
+        w[q] *= c;
+      }
+    double sum = 0;
+    for (int q = b0; q < b1; ++q) sum += w[q];
+    sw[f] = sum;
   }
-  if (!o_.linear_precision) return;
-  const double mb[3] = {-b[0], -b[1], -b[2]};
-  if (!solve_small(dim_, M, mb, lam)) return;  // collinear neighbours: plain springs
-  for (int q = b0; q < b1; ++q) {
-    const double* xj = &x[std::size_t(nbr_[std::size_t(q)]) * d];
-    double c = 1.0;
-    for (std::size_t k = 0; k < d; ++k) c += lam[k] * (xj[k] - xi[k]);
-    w[std::size_t(q - b0)] *= c;
+}
+
+// vn_i = sum_j w_ij v_j / sum_j w_ij for every free i.
+template <int D>
+void sweep_d(const Adjacency& a, const double* w, const double* sw, const double* v, double* vn, int threads) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long f = 0; f < a.nf; ++f) {
+    const std::size_t i = std::size_t(a.free[f]);
+    double acc[D] = {};
+    for (int q = a.ptr[i]; q < a.ptr[i + 1]; ++q) {
+      const double* vj = v + std::size_t(a.nbr[q]) * D;
+      for (int k = 0; k < D; ++k) acc[k] += w[q] * vj[k];
+    }
+    for (int k = 0; k < D; ++k) vn[i * D + k] = acc[k] / sw[f];
   }
+}
+
+}  // namespace
+
+void SpringMesh::spring_weights(const std::vector<double>& x) const {
+  const Adjacency a{free_.data(), long(free_.size()), nbr_ptr_.data(), nbr_.data()};
+  if (dim_ == 2)
+    spring_weights_d<2>(a, x.data(), o_.linear_precision, w_.data(), sw_.data(), threads());
+  else
+    spring_weights_d<3>(a, x.data(), o_.linear_precision, w_.data(), sw_.data(), threads());
+}
+
+void SpringMesh::sweep_with_weights(std::vector<double>& v) const {
+  const Adjacency a{free_.data(), long(free_.size()), nbr_ptr_.data(), nbr_.data()};
+  if (dim_ == 2)
+    sweep_d<2>(a, w_.data(), sw_.data(), v.data(), vn_.data(), threads());
+  else
+    sweep_d<3>(a, w_.data(), sw_.data(), v.data(), vn_.data(), threads());
+  std::swap(v, vn_);
 }
 
 void SpringMesh::sweep(const std::vector<double>& x, std::vector<double>& v) const {
-  const std::size_t d = std::size_t(dim_);
+  spring_weights(x);
   vn_ = v;
-  for (int i : free_) {
-    sweep_weights(x, i, w_);
-    double sw = 0, acc[3] = {0, 0, 0};
-    const int b0 = nbr_ptr_[std::size_t(i)];
-    for (std::size_t q = 0; q < w_.size(); ++q) {
-      const double* vj = &v[std::size_t(nbr_[std::size_t(b0) + q]) * d];
-      sw += w_[q];
-      for (std::size_t k = 0; k < d; ++k) acc[k] += w_[q] * vj[k];
-    }
-    for (std::size_t k = 0; k < d; ++k) vn_[std::size_t(i) * d + k] = acc[k] / sw;
-  }
-  std::swap(v, vn_);
+  sweep_with_weights(v);
 }
 
 void SpringMesh::velocities(const std::vector<double>& x, std::span<const double> v_pres,
                             std::vector<double>& v) const {
   guess(v_pres, v);
-  for (int s = 0; s < o_.sweeps; ++s) sweep(x, v);
+  if (o_.sweeps == 0) return;
+  spring_weights(x);
+  vn_ = v;  // the prescribed entries, which no sweep changes
+  for (int s = 0; s < o_.sweeps; ++s) sweep_with_weights(v);
 }
 
 double SpringMesh::check_cells(const std::vector<double>& x, double t) const {
-  double vmin = 0;
+  // The smallest measure, NaN counting as smallest and ties going to the lower cell index, so
+  // that the cell named does not depend on the thread count.
+  auto before = [](double a, long ia, double b, long ib) {
+    if (std::isnan(a) != std::isnan(b)) return std::isnan(a);
+    return a < b || (!(a > b) && ia < ib);
+  };
+  const long nc = long(m_->num_cells());
+  double vmin = std::numeric_limits<double>::infinity();
   long cmin = -1;
-  for (std::size_t c = 0; c < m_->num_cells(); ++c) {
-    const double vol = cell_measure(*m_, x, c);
-    if (cmin < 0 || vol < vmin) vmin = vol, cmin = long(c);
+#pragma omp parallel num_threads(threads())
+  {
+    double vm = std::numeric_limits<double>::infinity();
+    long cm = -1;
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < nc; ++c) {
+      const double vol = cell_measure(*m_, x, std::size_t(c));
+      if (cm < 0 || before(vol, c, vm, cm)) vm = vol, cm = c;
+    }
+#pragma omp critical
+    if (cm >= 0 && (cmin < 0 || before(vm, cm, vmin, cmin))) vmin = vm, cmin = cm;
   }
   if (cmin >= 0 && !(vmin > degenerate_measure_)) {
     const int* n = m_->cell(std::size_t(cmin));

@@ -39,6 +39,14 @@
 //       displacements, smoothed by the springs (n = 3 as in the paper);
 //   (c) a rigid translation of every prescribed node moves every free node with it (g is
 //       that translation, and J keeps constants), exactly.
+// Cost (why it stays a small part of the fluid's): the Shepard stencil is found once, at
+// construction, by an exact K-nearest search in a k-d tree of each class's prescribed nodes
+// (O(N log N), the same stencil, weights and summation order as the brute-force search, ties
+// going to the lower prescribed index). Per evaluation, the spring weights w_ij depend on the
+// positions only, so they are computed once per velocities() call (one pass over the CSR node
+// adjacency) and the n sweeps are then weighted averages over the same CSR arrays: O(nodes x
+// neighbours) in all. Every loop is over free nodes, each writing only its own entries, so
+// the result does not depend on the number of OpenMP threads (no reductions across nodes).
 // An inverted or degenerate cell (measure <= 1e-12 of the mean reference measure) is a
 // RecoverableStateError (the integrator retries with a smaller step).
 #pragma once
@@ -55,6 +63,7 @@ struct SpringMeshOptions {
   int guess_neighbours = 4;      // K nearest prescribed nodes per class in the Shepard guess
   double guess_power = 3.0;      // p of the inverse-distance weights
   bool linear_precision = true;  // the correction of the spring weights (header)
+  int threads = 0;               // OpenMP threads of the loops (0: the ambient setting)
 };
 
 class SpringMesh {
@@ -76,6 +85,10 @@ class SpringMesh {
   // One Jacobi sweep of the springs at positions x (dim per node) on v (dim per node):
   // free nodes updated, prescribed nodes kept.
   void sweep(const std::vector<double>& x, std::vector<double>& v) const;
+  // The Shepard stencil of free node f (free_nodes() order): prescribed indices and weights
+  // (sum 1), class by class, nearest first.
+  std::span<const int> stencil_nodes(std::size_t f) const;
+  std::span<const double> stencil_weights(std::size_t f) const;
   // v = J^n(g): all node velocities (dim per node) at positions x.
   void velocities(const std::vector<double>& x, std::span<const double> v_pres,
                   std::vector<double>& v) const;
@@ -84,17 +97,22 @@ class SpringMesh {
   double check_cells(const std::vector<double>& x, double t) const;
 
  private:
-  void sweep_weights(const std::vector<double>& x, int i, std::vector<double>& w) const;
+  void spring_weights(const std::vector<double>& x) const;  // w_, sw_ at positions x
+  void sweep_with_weights(std::vector<double>& v) const;     // one sweep; vn_ holds v's prescribed values
+  int threads() const;
 
   const SimplexMesh* m_;
   int dim_;
   SpringMeshOptions o_;
   std::vector<int> cls_, free_, pres_, free_index_, pres_index_;
   std::vector<int> nbr_ptr_, nbr_;            // node adjacency (CSR, from the cells)
-  std::vector<int> guess_ptr_, guess_node_;   // Shepard stencil per free node (prescribed index)
+  std::size_t stencil_ = 0;                   // Shepard stencil size (the same for every free node)
+  std::vector<int> guess_node_;               // stencil_ prescribed indices per free node
   std::vector<double> guess_w_;
   double degenerate_measure_ = 0.0;
-  mutable std::vector<double> vn_, w_;
+  mutable std::vector<double> vn_;
+  mutable std::vector<double> w_;             // spring weights per adjacency entry of the free nodes
+  mutable std::vector<double> sw_;            // their sum per free node
 };
 
 }  // namespace dela::fem
