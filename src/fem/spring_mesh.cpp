@@ -173,6 +173,21 @@ SpringMesh::SpringMesh(const SimplexMesh& m, std::vector<int> node_class, Spring
     nbr_ptr_.push_back(int(nbr_.size()));
   }
   w_.assign(nbr_.size(), 0.0);
+  // The edges with a free end, once each (a < b), and the edge of every adjacency entry of a
+  // free node: 1/|x_a - x_b| is computed once per edge and evaluation, and it is the same
+  // number from either end ((x_a - x_b)^2 = (x_b - x_a)^2 exactly).
+  edge_of_.assign(nbr_.size(), -1);
+  for (std::size_t a = 0; a < nn; ++a)
+    for (int q = nbr_ptr_[a]; q < nbr_ptr_[a + 1]; ++q) {
+      const int b = nbr_[std::size_t(q)];
+      if (std::size_t(b) < a || (cls_[a] >= 0 && cls_[std::size_t(b)] >= 0)) continue;
+      const int e = int(edge_a_.size());
+      edge_a_.push_back(int(a)), edge_b_.push_back(b);
+      edge_of_[std::size_t(q)] = e;
+      const auto first = nbr_.begin() + nbr_ptr_[std::size_t(b)], last = nbr_.begin() + nbr_ptr_[std::size_t(b) + 1];
+      edge_of_[std::size_t(std::lower_bound(first, last, int(a)) - nbr_.begin())] = e;
+    }
+  k_.assign(edge_a_.size(), 0.0);
   sw_.assign(free_.size(), 0.0);
 
   // Shepard stencils from the reference positions: the K nearest prescribed nodes of each
@@ -262,12 +277,27 @@ struct Adjacency {
   long nf;
   const int* ptr;
   const int* nbr;
+  const int* edge;  // edge of each adjacency entry
 };
 
-// w_ij = k_ij (1 + lambda_i . d_ij) for every free i and neighbour j, and their sums.
+// k_e = 1 / |x_b - x_a| per edge (Batina's stiffness at the current positions).
 template <int D>
-void spring_weights_d(const Adjacency& a, const double* x, bool linear_precision, double* w, double* sw,
-                      int threads) {
+void edge_stiffness_d(long ne, const int* ea, const int* eb, const double* x, double* k, int threads) {
+#pragma omp parallel for schedule(static) num_threads(threads)
+  for (long e = 0; e < ne; ++e) {
+    const double* xa = x + std::size_t(ea[e]) * D;
+    const double* xb = x + std::size_t(eb[e]) * D;
+    double len2 = 0;
+    for (int c = 0; c < D; ++c) len2 += (xb[c] - xa[c]) * (xb[c] - xa[c]);
+    k[e] = 1.0 / std::sqrt(len2);
+  }
+}
+
+// w_ij = k_ij (1 + lambda_i . d_ij) for every free i and neighbour j, and their sums; with v,
+// also the first sweep (vn_i = sum_j w_ij v_j / sum_j w_ij, as sweep_d) while w_i is at hand.
+template <int D>
+void spring_weights_d(const Adjacency& a, const double* x, const double* ke, bool linear_precision, double* w,
+                      double* sw, const double* v, double* vn, int threads) {
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long f = 0; f < a.nf; ++f) {
     const std::size_t i = std::size_t(a.free[f]);
@@ -276,9 +306,9 @@ void spring_weights_d(const Adjacency& a, const double* x, bool linear_precision
     double M[D * D] = {}, b[3] = {}, lam[3] = {};
     for (int q = b0; q < b1; ++q) {
       const double* xj = x + std::size_t(a.nbr[q]) * D;
-      double dij[D], len2 = 0;
-      for (int k = 0; k < D; ++k) dij[k] = xj[k] - xi[k], len2 += dij[k] * dij[k];
-      const double kij = 1.0 / std::sqrt(len2);
+      double dij[D];
+      for (int k = 0; k < D; ++k) dij[k] = xj[k] - xi[k];
+      const double kij = ke[a.edge[q]];
       w[q] = kij;
       for (int r = 0; r < D; ++r) {
         const double kd = kij * dij[r];
@@ -297,6 +327,13 @@ void spring_weights_d(const Adjacency& a, const double* x, bool linear_precision
     double sum = 0;
     for (int q = b0; q < b1; ++q) sum += w[q];
     sw[f] = sum;
+    if (!v) continue;
+    double acc[D] = {};
+    for (int q = b0; q < b1; ++q) {
+      const double* vj = v + std::size_t(a.nbr[q]) * D;
+      for (int k = 0; k < D; ++k) acc[k] += w[q] * vj[k];
+    }
+    for (int k = 0; k < D; ++k) vn[i * D + k] = acc[k] / sum;
   }
 }
 
@@ -317,16 +354,23 @@ void sweep_d(const Adjacency& a, const double* w, const double* sw, const double
 
 }  // namespace
 
-void SpringMesh::spring_weights(const std::vector<double>& x) const {
-  const Adjacency a{free_.data(), long(free_.size()), nbr_ptr_.data(), nbr_.data()};
-  if (dim_ == 2)
-    spring_weights_d<2>(a, x.data(), o_.linear_precision, w_.data(), sw_.data(), threads());
-  else
-    spring_weights_d<3>(a, x.data(), o_.linear_precision, w_.data(), sw_.data(), threads());
+void SpringMesh::spring_weights(const std::vector<double>& x, std::vector<double>* v) const {
+  const double* vi = v ? v->data() : nullptr;
+  double* vo = v ? vn_.data() : nullptr;
+  const Adjacency a{free_.data(), long(free_.size()), nbr_ptr_.data(), nbr_.data(), edge_of_.data()};
+  const long ne = long(edge_a_.size());
+  if (dim_ == 2) {
+    edge_stiffness_d<2>(ne, edge_a_.data(), edge_b_.data(), x.data(), k_.data(), threads());
+    spring_weights_d<2>(a, x.data(), k_.data(), o_.linear_precision, w_.data(), sw_.data(), vi, vo, threads());
+  } else {
+    edge_stiffness_d<3>(ne, edge_a_.data(), edge_b_.data(), x.data(), k_.data(), threads());
+    spring_weights_d<3>(a, x.data(), k_.data(), o_.linear_precision, w_.data(), sw_.data(), vi, vo, threads());
+  }
+  if (v) std::swap(*v, vn_);
 }
 
 void SpringMesh::sweep_with_weights(std::vector<double>& v) const {
-  const Adjacency a{free_.data(), long(free_.size()), nbr_ptr_.data(), nbr_.data()};
+  const Adjacency a{free_.data(), long(free_.size()), nbr_ptr_.data(), nbr_.data(), edge_of_.data()};
   if (dim_ == 2)
     sweep_d<2>(a, w_.data(), sw_.data(), v.data(), vn_.data(), threads());
   else
@@ -335,18 +379,17 @@ void SpringMesh::sweep_with_weights(std::vector<double>& v) const {
 }
 
 void SpringMesh::sweep(const std::vector<double>& x, std::vector<double>& v) const {
-  spring_weights(x);
   vn_ = v;
-  sweep_with_weights(v);
+  spring_weights(x, &v);
 }
 
 void SpringMesh::velocities(const std::vector<double>& x, std::span<const double> v_pres,
                             std::vector<double>& v) const {
   guess(v_pres, v);
   if (o_.sweeps == 0) return;
-  spring_weights(x);
   vn_ = v;  // the prescribed entries, which no sweep changes
-  for (int s = 0; s < o_.sweeps; ++s) sweep_with_weights(v);
+  spring_weights(x, &v);  // and the first sweep
+  for (int s = 1; s < o_.sweeps; ++s) sweep_with_weights(v);
 }
 
 double SpringMesh::check_cells(const std::vector<double>& x, double t) const {

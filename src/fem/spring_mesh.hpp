@@ -97,7 +97,8 @@ class SpringMesh {
   double check_cells(const std::vector<double>& x, double t) const;
 
  private:
-  void spring_weights(const std::vector<double>& x) const;  // w_, sw_ at positions x
+  // w_, sw_ at positions x; with v, also one sweep of v (vn_ holds v's prescribed values)
+  void spring_weights(const std::vector<double>& x, std::vector<double>* v) const;
   void sweep_with_weights(std::vector<double>& v) const;     // one sweep; vn_ holds v's prescribed values
   int threads() const;
 
@@ -106,6 +107,7 @@ class SpringMesh {
   SpringMeshOptions o_;
   std::vector<int> cls_, free_, pres_, free_index_, pres_index_;
   std::vector<int> nbr_ptr_, nbr_;            // node adjacency (CSR, from the cells)
+  std::vector<int> edge_of_, edge_a_, edge_b_;  // edge per adjacency entry; edges with a free end
   std::size_t stencil_ = 0;                   // Shepard stencil size (the same for every free node)
   std::vector<int> guess_node_;               // stencil_ prescribed indices per free node
   std::vector<double> guess_w_;
@@ -113,6 +115,7 @@ class SpringMesh {
   mutable std::vector<double> vn_;
   mutable std::vector<double> w_;             // spring weights per adjacency entry of the free nodes
   mutable std::vector<double> sw_;            // their sum per free node
+  mutable std::vector<double> k_;             // 1 / length per edge
 };
 
 }  // namespace dela::fem

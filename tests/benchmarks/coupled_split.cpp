@@ -5,12 +5,21 @@
 //   fluid     the Euler ALE residual and mass solve,
 //   loads     wall pressure at the 13 Gauss points to follower loads,
 //   structure the plate rhs (internal forces, M^-1) and the power of the loads.
-// The coupling (wall + loads) is to cost <= 25 % of the fluid (issue 14). Second part: how far
+// The coupling (wall + loads + mesh) is to cost <= 25 % of the fluid (issue 14). Second part: how far
 // the spring mesh lets the wall move before the first cell inverts ("tip deflection before
 // inversion"): the plate is pushed quasi-statically in its first mode, the mesh block marched
 // by RK2 with the spring velocities, until SpringMesh::check_cells throws.
 //   build/bin/bench_coupled_split [CASE=input/coupled_panel_euler.cfg] [evaluations=50] [section.key=value ...]
-// Use euler.threads = 1 on a shared machine (the case file's default).
+// CASE = m6: the coarse ONERA M6 mesh (input/onera_m6.geo, h = 1.37, 30k nodes) around a flat
+// plate of the M6 planform (kM6Probe below): a cost probe, not a physical case (the plate's
+// thickness and material are placeholders; the wall of the thick wing maps onto the plate
+// through its offsets), with the deflection part left out (bench_coupled_spring_m6 does it).
+// Use euler.threads = 1 on a shared machine (the case file's default). Besides the wall-clock
+// split (every part timed in the same evaluations), the CPU time of the process per
+// evaluation is printed (CLOCK_PROCESS_CPUTIME_ID, which the load does not inflate), for the
+// whole rhs and for the spring mesh's velocities alone.
+#include <time.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,12 +35,70 @@
 
 using namespace dela;
 
+namespace {
+
+// The M6 cost probe: planform of input/onera_m6.geo (c_r 0.8059 m, b 1.1963 m, taper 0.562,
+// leading-edge sweep 30 deg), M 0.84; plate and flow values are placeholders for the cost.
+const char* const kM6Probe = R"([case]
+model = coupled
+analysis = transient
+[run]
+t_end = 0.01
+output_dt = 0.01
+[integrator]
+method = erk
+table = ARKODE_DORMAND_PRINCE_7_4_5
+[coupled]
+rho_inf = 0.5
+a_inf = 300
+upper_groups = wall
+map_tolerance = 0.01
+[euler]
+mach = 0.84
+kappa2 = 0.5
+kappa4 = 0.03125
+dissipation = symmetric
+threads = 1
+[euler_mesh]
+file = input/onera_m6.geo
+h = 1.37
+[euler_boundary]
+wall = wall
+symmetry = symmetry
+farfield = farfield
+[plate_fe]
+structure = linear
+root_chord = 0.8059
+tip_chord = 0.4529
+span = 1.1963
+sweep_deg = 30
+n_chord = 6
+n_span = 12
+E = 7.0e10
+rho = 2700.0
+thickness = 0.0145
+mass = lumped
+supports = root: all
+initial = mode_velocity
+initial_mode = 1
+initial_velocity = 0.1
+)";
+
+double cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   std::string file = argc > 1 ? argv[1] : "input/coupled_panel_euler.cfg";
   const int evals = argc > 2 ? std::atoi(argv[2]) : 50;
   std::vector<std::string> ov;
   for (int i = 3; i < argc; ++i) ov.push_back(argv[i]);
-  RawConfig raw = RawConfig::from_file(file);
+  const bool m6 = file == "m6";
+  RawConfig raw = m6 ? RawConfig::from_text(kM6Probe, "bench_coupled_split m6") : RawConfig::from_file(file);
   raw.apply_overrides(ov);
   const Config c = load_case(raw);
   auto m = coupled::make_coupled_model(c);
@@ -49,17 +116,30 @@ int main(int argc, char** argv) {
   coupled::CoupledModel::CostSplit cs;
   m->time_parts(&cs);
   const auto t0 = std::chrono::steady_clock::now();
+  double c0 = cpu_seconds();
   for (int k = 0; k < evals; ++k) m->rhs(0, y, ydot);
+  const double cpu_rhs = (cpu_seconds() - c0) / evals;
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / evals;
   m->time_parts(nullptr);
+  {  // the spring mesh alone, at the same state (its velocities are a function of x only)
+    std::vector<double> x, v, vp(3 * m->springs().prescribed_nodes().size(), 0.0);
+    m->mesh_state(y, x, v);
+    c0 = cpu_seconds();
+    for (int k = 0; k < evals; ++k) m->springs().velocities(x, vp, v);
+    const double cpu_mesh = (cpu_seconds() - c0) / evals;
+    std::printf("CPU per evaluation: rhs %.3f ms, spring mesh alone %.3f ms (%.1f %% of the rhs)\n", 1e3 * cpu_rhs,
+                1e3 * cpu_mesh, 100 * cpu_mesh / cpu_rhs);
+  }
   const double n = double(cs.evals);
   std::printf("per rhs: total %.3f ms | fluid %.3f | structure %.3f | mesh %.3f | wall (map) %.3f | loads %.3f ms\n",
               1e3 * total, 1e3 * cs.fluid / n, 1e3 * cs.structure / n, 1e3 * cs.mesh / n, 1e3 * cs.wall / n,
               1e3 * cs.loads / n);
   const double coupling = (cs.wall + cs.loads) / cs.fluid;
-  std::printf("coupling (wall + loads) / fluid = %.1f %% (target <= 25 %%); mesh / fluid = %.1f %%; structure / fluid = "
-              "%.1f %%\n",
-              100 * coupling, 100 * cs.mesh / cs.fluid, 100 * cs.structure / cs.fluid);
+  std::printf("map + loads / fluid = %.1f %%; mesh / fluid = %.1f %%; structure / fluid = %.1f %%; "
+              "coupling (map + loads + mesh) / fluid = %.1f %% (target <= 25 %%)\n",
+              100 * coupling, 100 * cs.mesh / cs.fluid, 100 * cs.structure / cs.fluid,
+              100 * (cs.wall + cs.loads + cs.mesh) / cs.fluid);
+  if (m6) return 0;
 
   // Deflection before inversion: q = A phi_1 (phi_1 scaled to max |u_z| = 1), A' = rate, the
   // mesh block marched with its own rhs (RK2), the fluid block ignored.
