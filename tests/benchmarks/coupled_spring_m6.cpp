@@ -69,6 +69,7 @@ struct Marcher {
   bool move_interior;
   Shape shape;
   std::vector<double> vp, v, vh, xh;
+  double where[3] = {0, 0, 0};  // centroid (reference positions) of the first inverted cell
 
   // Prescribed positions at s into x, their velocities into vp.
   void place(double s, std::vector<double>& x) {
@@ -108,6 +109,13 @@ struct Marcher {
         springs.check_cells(x, sign * (s + h));
         s += h;
       } catch (const RecoverableStateError&) {
+        std::size_t worst = 0;
+        for (std::size_t c = 1; c < m.num_cells(); ++c)
+          if (fem::cell_measure(m, x, c) < fem::cell_measure(m, x, worst)) worst = c;
+        for (std::size_t k = 0; k < 3; ++k) {
+          where[k] = 0;
+          for (int a = 0; a < 4; ++a) where[k] += 0.25 * m.x[3 * std::size_t(m.cell(worst)[a]) + k];
+        }
         x = good;
         h /= 10;
       }
@@ -179,6 +187,7 @@ int main(int argc, char** argv) {
                       {"corrected springs, 3 sweeps", true, 3, true}};
   const double ct = kRootChord * kTaper;
   std::printf("\nfirst inverted cell (resolution 0.001 c_r in bending, 0.05 deg in torsion):\n");
+  std::string places;
   std::printf("| motion of the interior | bending up: d/c_r | bending down: d/c_r | torsion nose up: deg (TE dz/c_r) "
               "| torsion nose down: deg (TE dz/c_r) |\n|---|---|---|---|---|\n");
   for (const Row& r : rows) {
@@ -198,8 +207,14 @@ int main(int argc, char** argv) {
           std::printf(" | %.2f (%.3f)", th / deg, 0.75 * ct * std::sin(th) / kRootChord);
         }
         std::fflush(stdout);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "  %s, %s %s: cell centred at x = %.3f, y/b = %.3f, z = %.4f m\n", r.name,
+                      shape == Shape::bending ? "bending" : "torsion", sign > 0 ? "+" : "-", mr.where[0],
+                      mr.where[1] / kSpan, mr.where[2]);
+        places += buf;
       }
     std::printf(" |\n");
   }
+  std::printf("\nwhere (reference centroid of the smallest cell at the first failed step):\n%s", places.c_str());
   return 0;
 }

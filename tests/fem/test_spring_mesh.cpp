@@ -1,9 +1,13 @@
 // Spring-analogy mesh motion (fem/spring_mesh.hpp): rigid translation, linear precision of the
-// corrected sweeps, a moderate wall deflection without inverted cells, and the recoverable
-// error of an inverted or degenerate cell.
+// corrected sweeps, a moderate wall deflection without inverted cells, the recoverable error of
+// an inverted or degenerate cell, the k-d tree stencil against a brute-force search, and the
+// same bits on 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <utility>
 
 #include "core/errors.hpp"
 #include "fem/simplex_box.hpp"
@@ -150,6 +154,69 @@ TEST(SpringMesh, InvertedOrDegenerateCellIsARecoverableError) {
   } catch (const RecoverableStateError& e) {
     EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos) << e.what();
   }
+}
+
+// The stencil of every free node is the K nearest prescribed nodes of each class by (distance,
+// index), found by scanning all of them, with the inverse-distance weights of the header.
+TEST(SpringMesh, ShepardStencilIsTheBruteForceNearestSet) {
+  const auto m = jittered_box(6, 0.3);
+  const auto cls = wall_and_outer(m);
+  SpringMeshOptions o;
+  o.guess_neighbours = 5;
+  SpringMesh s(m, cls, o);
+  const auto& pres = s.prescribed_nodes();
+  for (std::size_t f = 0; f < s.free_nodes().size(); ++f) {
+    const double* xi = &m.x[3 * std::size_t(s.free_nodes()[f])];
+    std::vector<int> nodes;
+    std::vector<double> w;
+    double sum = 0;
+    for (int c = 0; c < 2; ++c) {
+      std::vector<std::pair<double, int>> all;
+      for (std::size_t p = 0; p < pres.size(); ++p) {
+        if (cls[std::size_t(pres[p])] != c) continue;
+        const double* xb = &m.x[3 * std::size_t(pres[p])];
+        double r2 = 0;
+        for (int k = 0; k < 3; ++k) r2 += (xb[k] - xi[k]) * (xb[k] - xi[k]);
+        all.emplace_back(r2, int(p));
+      }
+      std::sort(all.begin(), all.end());
+      for (std::size_t k = 0; k < 5; ++k) {
+        nodes.push_back(all[k].second);
+        w.push_back(std::pow(std::sqrt(all[k].first), -o.guess_power));
+        sum += w.back();
+      }
+    }
+    const auto sn = s.stencil_nodes(f);
+    const auto sw = s.stencil_weights(f);
+    ASSERT_EQ(sn.size(), nodes.size());
+    for (std::size_t k = 0; k < nodes.size(); ++k) {
+      EXPECT_EQ(sn[k], nodes[k]) << "free node " << f << ", entry " << k;
+      EXPECT_EQ(sw[k], w[k] / sum) << "free node " << f << ", entry " << k;
+    }
+  }
+}
+
+// Every loop writes per node, so 1 and 2 threads give the same bits (velocities and the
+// smallest cell).
+TEST(SpringMesh, OneAndTwoThreadsGiveTheSameBits) {
+  const auto m = jittered_box(7, 0.3);
+  const auto cls = wall_and_outer(m);
+  std::vector<double> v[2], x = m.x;
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.002 * std::sin(3.0 * double(i));
+  double vmin[2];
+  for (int t = 0; t < 2; ++t) {
+    SpringMeshOptions o;
+    o.threads = t + 1;
+    SpringMesh s(m, cls, o);
+    std::vector<double> vp(3 * s.prescribed_nodes().size());
+    for (std::size_t p = 0; p < s.prescribed_nodes().size(); ++p)
+      for (int k = 0; k < 3; ++k) vp[3 * p + std::size_t(k)] = std::cos(double(7 * p + std::size_t(k)));
+    s.velocities(x, vp, v[t]);
+    vmin[t] = s.check_cells(x, 0.0);
+  }
+  ASSERT_EQ(v[0].size(), v[1].size());
+  EXPECT_EQ(std::memcmp(v[0].data(), v[1].data(), v[0].size() * sizeof(double)), 0);
+  EXPECT_EQ(vmin[0], vmin[1]);
 }
 
 }  // namespace
