@@ -17,7 +17,9 @@
 // Use euler.threads = 1 on a shared machine (the case file's default). Besides the wall-clock
 // split (every part timed in the same evaluations), the CPU time of the process per
 // evaluation is printed (CLOCK_PROCESS_CPUTIME_ID, which the load does not inflate), for the
-// whole rhs and for the spring mesh's velocities alone.
+// whole rhs, for the wall map + spring mesh (CoupledModel::mesh_state) and for the spring
+// mesh's velocities alone; on a loaded machine these CPU figures are the ones to trust (the
+// wall-clock parts include the time the process waits).
 #include <time.h>
 
 #include <chrono>
@@ -121,14 +123,20 @@ int main(int argc, char** argv) {
   const double cpu_rhs = (cpu_seconds() - c0) / evals;
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / evals;
   m->time_parts(nullptr);
-  {  // the spring mesh alone, at the same state (its velocities are a function of x only)
+  {  // the spring mesh alone, and with the wall map (mesh_state), at the same state
     std::vector<double> x, v, vp(3 * m->springs().prescribed_nodes().size(), 0.0);
-    m->mesh_state(y, x, v);
+    c0 = cpu_seconds();
+    for (int k = 0; k < evals; ++k) m->mesh_state(y, x, v);
+    const double cpu_state = (cpu_seconds() - c0) / evals;
     c0 = cpu_seconds();
     for (int k = 0; k < evals; ++k) m->springs().velocities(x, vp, v);
     const double cpu_mesh = (cpu_seconds() - c0) / evals;
-    std::printf("CPU per evaluation: rhs %.3f ms, spring mesh alone %.3f ms (%.1f %% of the rhs)\n", 1e3 * cpu_rhs,
-                1e3 * cpu_mesh, 100 * cpu_mesh / cpu_rhs);
+    const double rest = cpu_rhs - cpu_state;  // fluid + loads + structure
+    std::printf("CPU per evaluation: rhs %.3f ms | wall map + springs (mesh_state) %.3f ms | springs alone %.3f ms | "
+                "rest (fluid + loads + structure) %.3f ms\n"
+                "CPU ratios: springs / rest = %.1f %%, (wall map + springs) / rest = %.1f %%\n",
+                1e3 * cpu_rhs, 1e3 * cpu_state, 1e3 * cpu_mesh, 1e3 * rest, 100 * cpu_mesh / rest,
+                100 * cpu_state / rest);
   }
   const double n = double(cs.evals);
   std::printf("per rhs: total %.3f ms | fluid %.3f | structure %.3f | mesh %.3f | wall (map) %.3f | loads %.3f ms\n",
