@@ -39,14 +39,16 @@
 //       displacements, smoothed by the springs (n = 3 as in the paper);
 //   (c) a rigid translation of every prescribed node moves every free node with it (g is
 //       that translation, and J keeps constants), exactly.
-// Cost (why it stays a small part of the fluid's): the Shepard stencil is found once, at
-// construction, by an exact K-nearest search in a k-d tree of each class's prescribed nodes
-// (O(N log N), the same stencil, weights and summation order as the brute-force search, ties
-// going to the lower prescribed index). Per evaluation, the spring weights w_ij depend on the
-// positions only, so they are computed once per velocities() call (one pass over the CSR node
-// adjacency) and the n sweeps are then weighted averages over the same CSR arrays: O(nodes x
-// neighbours) in all. Every loop is over free nodes, each writing only its own entries, so
-// the result does not depend on the number of OpenMP threads (no reductions across nodes).
+// Cost. The Shepard stencil is found once, at construction, by an exact K-nearest search in a
+// k-d tree of each class's prescribed nodes (O(N log N); the same stencil, weights and
+// summation order as a brute-force scan, ties going to the lower prescribed index). Per
+// evaluation the spring weights depend on the positions only, so velocities() computes
+// 1/|x_i - x_j| once per edge (the same number from either end), the weights once per free
+// node (with the first sweep fused in), then the remaining sweeps as weighted averages over
+// the same CSR arrays: O(nodes x neighbours), about a quarter of the Euler residual's cost per
+// node. Every loop is over edges or free nodes, each writing only its own entries, so the
+// result does not depend on the number of OpenMP threads (no reductions across nodes). The
+// work buffers are members: one object is not to be used from two threads at once.
 // An inverted or degenerate cell (measure <= 1e-12 of the mean reference measure) is a
 // RecoverableStateError (the integrator retries with a smaller step).
 #pragma once
