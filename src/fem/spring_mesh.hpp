@@ -39,6 +39,16 @@
 //       displacements, smoothed by the springs (n = 3 as in the paper);
 //   (c) a rigid translation of every prescribed node moves every free node with it (g is
 //       that translation, and J keeps constants), exactly.
+// Cost. The Shepard stencil is found once, at construction, by an exact K-nearest search in a
+// k-d tree of each class's prescribed nodes (O(N log N); the same stencil, weights and
+// summation order as a brute-force scan, ties going to the lower prescribed index). Per
+// evaluation the spring weights depend on the positions only, so velocities() computes
+// 1/|x_i - x_j| once per edge (the same number from either end), the weights once per free
+// node (with the first sweep fused in), then the remaining sweeps as weighted averages over
+// the same CSR arrays: O(nodes x neighbours), about a quarter of the Euler residual's cost per
+// node. Every loop is over edges or free nodes, each writing only its own entries, so the
+// result does not depend on the number of OpenMP threads (no reductions across nodes). The
+// work buffers are members: one object is not to be used from two threads at once.
 // An inverted or degenerate cell (measure <= 1e-12 of the mean reference measure) is a
 // RecoverableStateError (the integrator retries with a smaller step).
 #pragma once
@@ -55,6 +65,7 @@ struct SpringMeshOptions {
   int guess_neighbours = 4;      // K nearest prescribed nodes per class in the Shepard guess
   double guess_power = 3.0;      // p of the inverse-distance weights
   bool linear_precision = true;  // the correction of the spring weights (header)
+  int threads = 0;               // OpenMP threads of the loops (0: the ambient setting)
 };
 
 class SpringMesh {
@@ -76,6 +87,10 @@ class SpringMesh {
   // One Jacobi sweep of the springs at positions x (dim per node) on v (dim per node):
   // free nodes updated, prescribed nodes kept.
   void sweep(const std::vector<double>& x, std::vector<double>& v) const;
+  // The Shepard stencil of free node f (free_nodes() order): prescribed indices and weights
+  // (sum 1), class by class, nearest first.
+  std::span<const int> stencil_nodes(std::size_t f) const;
+  std::span<const double> stencil_weights(std::size_t f) const;
   // v = J^n(g): all node velocities (dim per node) at positions x.
   void velocities(const std::vector<double>& x, std::span<const double> v_pres,
                   std::vector<double>& v) const;
@@ -84,17 +99,25 @@ class SpringMesh {
   double check_cells(const std::vector<double>& x, double t) const;
 
  private:
-  void sweep_weights(const std::vector<double>& x, int i, std::vector<double>& w) const;
+  // w_, sw_ at positions x; with v, also one sweep of v (vn_ holds v's prescribed values)
+  void spring_weights(const std::vector<double>& x, std::vector<double>* v) const;
+  void sweep_with_weights(std::vector<double>& v) const;     // one sweep; vn_ holds v's prescribed values
+  int threads() const;
 
   const SimplexMesh* m_;
   int dim_;
   SpringMeshOptions o_;
   std::vector<int> cls_, free_, pres_, free_index_, pres_index_;
   std::vector<int> nbr_ptr_, nbr_;            // node adjacency (CSR, from the cells)
-  std::vector<int> guess_ptr_, guess_node_;   // Shepard stencil per free node (prescribed index)
+  std::vector<int> edge_of_, edge_a_, edge_b_;  // edge per adjacency entry; edges with a free end
+  std::size_t stencil_ = 0;                   // Shepard stencil size (the same for every free node)
+  std::vector<int> guess_node_;               // stencil_ prescribed indices per free node
   std::vector<double> guess_w_;
   double degenerate_measure_ = 0.0;
-  mutable std::vector<double> vn_, w_;
+  mutable std::vector<double> vn_;
+  mutable std::vector<double> w_;             // spring weights per adjacency entry of the free nodes
+  mutable std::vector<double> sw_;            // their sum per free node
+  mutable std::vector<double> k_;             // 1 / length per edge
 };
 
 }  // namespace dela::fem
