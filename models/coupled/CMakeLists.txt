@@ -1,4 +1,5 @@
 # The direct Eulerian-Lagrangian aeroelastic system (Seber & Bendiksen 2008, Secs. II.A-C):
 # Euler fluid + plate FE structure + spring-analogy mesh as one ODE (issue 14).
-dela_add_module(coupled SOURCES surface_map.cpp coupled_model.cpp coupled_split.cpp steady_state.cpp coupled_config.cpp register.cpp
+dela_add_module(coupled SOURCES surface_map.cpp coupled_model.cpp coupled_split.cpp steady_state.cpp wing_section.cpp wing_case.cpp coupled_config.cpp register.cpp
                 LIBS dela_fem dela_euler dela_plate_fe)
+target_compile_definitions(dela_coupled PRIVATE DELA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,8 +1,10 @@
 // The coupled model from a case (coupled_config.hpp).
 #include "coupled/coupled_config.hpp"
 
+#include <iostream>
 #include <stdexcept>
 
+#include "coupled/wing_case.hpp"
 #include "euler/euler_config.hpp"
 #include "plate_fe/analyses.hpp"
 #include "plate_fe/plate_config.hpp"
@@ -13,9 +15,13 @@ void declare_coupled_options(Schema& s) {
   euler::declare_euler_options(s);
   plate::declare_plate_options(s);
   declare_options<CoupledOptions>(s);
+  declare_wing_options(s);
 }
 
-std::unique_ptr<CoupledModel> make_coupled_model(const Config& c) {
+std::unique_ptr<CoupledModel> make_coupled_model(const Config& case_config) {
+  WingBuild wing;
+  const Config c = build_wing_case(case_config, &wing);
+  if (wing.built) std::clog << wing.describe() << "\n";
   const auto o = read_options<CoupledOptions>(c);
   CoupledSetup cs;
   {
@@ -41,6 +47,13 @@ std::unique_ptr<CoupledModel> make_coupled_model(const Config& c) {
   const auto dyn = plate::make_plate_dynamics(c, {});
   cs.structure = dyn->structure_ptr();
   cs.dynamics = dyn->options();
+  if (!o.point.empty()) {
+    const auto& sets = cs.structure->mesh().node_sets;
+    const auto it = sets.find(o.point);
+    if (it == sets.end() || it->second.empty())
+      c.fail("coupled.point", "'" + o.point + "' is not a node set of the plate mesh (e.g. tip_trailing)");
+    cs.dynamics.point_node = it->second.front();
+  }
   cs.map.upper_groups = split_list(o.upper_groups);
   cs.map.lower_groups = split_list(o.lower_groups);
   cs.map.tolerance = o.map_tolerance;
@@ -55,6 +68,7 @@ std::unique_ptr<CoupledModel> make_coupled_model(const Config& c) {
   } catch (const std::invalid_argument& e) {
     c.fail("coupled.upper_groups", e.what());
   }
+  if (wing.built) std::clog << m->surface_map().describe() << "\n";
   if (o.start == "steady") m->relax_to_steady({o.steady_zeta, o.steady_cfl, o.steady_tolerance, o.steady_max_steps});
   return m;
 }

@@ -2,7 +2,8 @@
 // the fluid from the Euler model's own sections ([euler], [euler_mesh], [euler_boundary]:
 // nondimensional, freestream rho = 1, c = 1, mesh in its own units), made dimensional here by
 // rho_inf, a_inf and the mesh unit `length`; the structure from [plate_fe] (the plate model's
-// own builder: structure kind, mesh, material, supports, initial mode velocity, damping).
+// own builder: structure kind, mesh, material, supports, initial mode velocity, damping); with
+// [coupled_wing] section != none the wing case builder (wing_case.hpp) makes both meshes first.
 #pragma once
 
 #include <memory>
@@ -23,6 +24,7 @@ struct CoupledOptions {
   double map_tolerance = 1e-6;    // [m]
   int spring_sweeps = 3;
   std::string start = "freestream";  // freestream | steady
+  std::string point;              // plate node set of a second u_z history column
   double steady_zeta = 1.0, steady_cfl = 0.5, steady_tolerance = 1e-6;
   int steady_max_steps = 200000;
 
@@ -44,6 +46,9 @@ struct CoupledOptions {
               "largest in-plane distance of a wall node from the plate planform [m]", Range::positive())
         .integer("spring_sweeps", &O::spring_sweeps, "Jacobi sweeps of the spring mesh per evaluation",
                  Range::closed(0, 50))
+        .text("point", &O::point,
+              "plate node set whose first node's u_z is a second history column, point_uz (e.g. tip_trailing; "
+              "empty: none)")
         .choice("start", &O::start, {"freestream", "steady"},
                 "state before the initial structural velocity: the freestream with the plate flat, or the "
                 "steady aeroelastic state (fluid steady, structure in static equilibrium under its loads)")

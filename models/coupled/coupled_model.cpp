@@ -53,6 +53,7 @@ CoupledModel::CoupledModel(CoupledSetup setup) : setup_(std::move(setup)) {
   work_ = layout_.handle("work");
   F_.setZero(Eigen::Index(setup_.structure->num_free()));
   if (setup_.dynamics.probe_node >= 0) probe_dof_ = setup_.structure->free_index(setup_.dynamics.probe_node, 2);
+  if (setup_.dynamics.point_node >= 0) point_dof_ = setup_.structure->free_index(setup_.dynamics.point_node, 2);
   omega_max_ = highest_structural_frequency();
 }
 
@@ -222,13 +223,16 @@ double CoupledModel::strain_energy(std::span<const double> y) const {
 std::vector<std::string> CoupledModel::diagnostic_names() const {
   std::vector<std::string> n = {"T [J]", "U [J]", "E_tot [J]", "W_e [J]", "E_tot - W_e [J]"};
   if (probe_dof_ >= 0) n.push_back("probe_uz [m]");
+  if (point_dof_ >= 0) n.push_back("point_uz [m]");
   return n;
 }
 
 void CoupledModel::diagnostics(double, std::span<const double> y, std::span<double> out) const {
   const double T = kinetic_energy(y), U = strain_energy(y), We = work_.view(y)[0];
   out[0] = T, out[1] = U, out[2] = T + U, out[3] = We, out[4] = T + U - We;
-  if (probe_dof_ >= 0) out[5] = structure_range_.view(y)[std::size_t(probe_dof_)];
+  std::size_t k = 5;
+  if (probe_dof_ >= 0) out[k++] = structure_range_.view(y)[std::size_t(probe_dof_)];
+  if (point_dof_ >= 0) out[k] = structure_range_.view(y)[std::size_t(point_dof_)];
 }
 
 void CoupledModel::summarize(double t, std::span<const double> y, Summary& s) const {
@@ -243,6 +247,7 @@ void CoupledModel::summarize(double t, std::span<const double> y, Summary& s) co
   s["dt_hint_structure"] = structure_stable_step();
   s["omega_max"] = omega_max_;
   if (probe_dof_ >= 0) s["probe_uz"] = d[5];
+  if (point_dof_ >= 0) s["point_uz"] = d[probe_dof_ >= 0 ? 6 : 5];
   if (!steady_history_.empty()) {
     const auto& last = steady_history_.back();
     s["steady_steps"] = double(last.step);

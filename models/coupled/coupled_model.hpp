@@ -38,8 +38,9 @@
 // Initial state (steady_state.cpp): the freestream with the structure at rest, or the steady
 // aeroelastic state (relax_to_steady), plus the case's initial structural velocity (a
 // natural mode: plate_fe.initial = mode_velocity).
-// Not yet: thick-section fairings (offsets are supported by the map and surface_point, but no
-// case uses them yet). See README.md.
+// Thick sections (the fairing around the plate, Sec. II.A): the wall nodes carry their offset
+// z and move along the deformed director; a closed wall (one group on both sides) is sorted
+// into the plate's upper and lower side by the surface map. See README.md.
 #pragma once
 
 #include <memory>
@@ -161,6 +162,7 @@ class CoupledModel : public Model {
   std::vector<int> wall_of_prescribed_;  // per prescribed node: index in wall_nodes(), -1 fixed
   std::vector<int> mapped_faces_;        // fluid faces of the mapped wall groups
   int probe_dof_ = -1;                   // free dof of u_z at the plate's probe node
+  int point_dof_ = -1;                   // free dof of u_z at the plate's point node
   StateLayout layout_;
   BlockHandle fluid_range_, structure_range_, mesh_, work_;
   mutable std::vector<double> x_, v_, vp_, p_, W_;

@@ -118,18 +118,25 @@ SurfaceMap::SurfaceMap(const fem::SimplexMesh& fluid, const plate::PlateStructur
       for (int side = 0; side < 2; ++side) {
         const auto& faces = side_faces[std::size_t(side)];
         if (faces.empty()) continue;
-        Projection best;
+        // Of the faces the line through X along E3 meets (miss <= tolerance), the outermost on
+        // this side: the face point is X - lambda E3, so the upper side takes the smallest
+        // lambda, the lower the largest. On an open wall (a panel) the line meets one face per
+        // side; on a closed wall (a thick section, its group on both sides) it meets the upper
+        // and the lower surface.
+        Projection best, hit;
         best.miss = std::numeric_limits<double>::infinity();
-        int best_f = -1;
+        int best_f = -1, hit_f = -1;
+        const double sgn = side == 0 ? -1.0 : 1.0;
         for (std::size_t k = 0; k < faces.size(); ++k) {
           Eigen::Vector3d d = centre[std::size_t(side)][k] - X;
           d -= d.dot(r.E3) * r.E3;
-          if (d.norm() > radius[std::size_t(side)][k] + std::min(best.miss, 1e300)) continue;
+          if (d.norm() > radius[std::size_t(side)][k] + std::max(spec.tolerance, std::min(best.miss, 1e300))) continue;
           const int* fn = fluid.face(std::size_t(faces[k]));
           const Projection p = project_on_triangle(X, r.E3, node_x(fluid, fn[0]), node_x(fluid, fn[1]), node_x(fluid, fn[2]));
           if (p.miss < best.miss) best = p, best_f = faces[k];
-          if (best.miss == 0) break;
+          if (p.miss <= spec.tolerance && (hit_f < 0 || sgn * p.lambda > sgn * hit.lambda)) hit = p, hit_f = faces[k];
         }
+        if (hit_f >= 0) best = hit, best_f = hit_f;
         if (!(best.miss <= spec.tolerance))
           throw std::invalid_argument("surface map: Gauss point " + std::to_string(g) + " of plate element " +
                                       std::to_string(e) + " at " + fmt_point(X) + " is outside the " +
