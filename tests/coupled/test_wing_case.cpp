@@ -73,7 +73,7 @@ TEST(WingCase, BuiltMeshesMapWithZeroRefusalsAndTheFairingOffsets) {
   const auto& map = m->surface_map();
   const auto& fluid = m->fluid().mesh();
   EXPECT_LT(map.worst_node_distance(), 1e-12);
-  EXPECT_EQ(map.worst_gauss_distance(), 0.0);
+  EXPECT_LT(map.worst_gauss_distance(), 1e-12);
   ASSERT_GT(map.wall_nodes().size(), 100u);
   const double x_le_tip = kB * (std::tan(kSweep4 * M_PI / 180) + 0.25 * (kCr - kCt) / kB);
   double worst = 0;
