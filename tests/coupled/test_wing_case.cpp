@@ -75,6 +75,11 @@ TEST(WingCase, BuiltMeshesMapWithZeroRefusalsAndTheFairingOffsets) {
   EXPECT_LT(map.worst_node_distance(), 1e-12);
   EXPECT_LT(map.worst_gauss_distance(), 1e-12);
   ASSERT_GT(map.wall_nodes().size(), 100u);
+  // coupled.point = tip_trailing beside plate_fe.probe = tip_leading: two u_z columns.
+  const auto names = m->diagnostic_names();
+  ASSERT_GE(names.size(), 2u);
+  EXPECT_EQ(names[names.size() - 2], "probe_uz [m]");
+  EXPECT_EQ(names.back(), "point_uz [m]");
   const double x_le_tip = kB * (std::tan(kSweep4 * M_PI / 180) + 0.25 * (kCr - kCt) / kB);
   double worst = 0;
   for (const auto& w : map.wall_nodes()) {
