@@ -2,11 +2,15 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "core/case_runner.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
 #include "core/plot.hpp"
+#include "core/state_layout.hpp"
 #include "tool_common.hpp"
 #include "tools.hpp"
 
@@ -23,6 +27,21 @@ double norm2(const std::vector<double>& y) {
   return std::sqrt(s);
 }
 
+// A block's top-level name: "structure" for "structure.q" (its nested layout), else its own.
+std::string top_level(const std::string& block) { return block.substr(0, block.find('.')); }
+
+// Squared 2-norms of y over each top-level block, in order of first appearance.
+std::vector<std::pair<std::string, double>> block_norms2(const StateLayout& layout,
+                                                         const std::vector<double>& y) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& b : layout.blocks()) {
+    const std::string name = top_level(b.name);
+    if (out.empty() || out.back().first != name) out.push_back({name, 0.0});
+    for (std::size_t i = b.offset; i < b.offset + b.size; ++i) out.back().second += y[i] * y[i];
+  }
+  return out;
+}
+
 void check_spec(const StableStepSpec& s) {
   if (s.tables.empty()) throw InputError("command line", "--tables", "give at least one table");
   if (s.steps < 1) throw InputError("command line", "--steps", "must be a positive integer");
@@ -34,8 +53,9 @@ void check_spec(const StableStepSpec& s) {
 
 class Prober {
  public:
-  Prober(const StableStepSpec& spec, std::vector<std::string> overrides, double t0, double y0_norm)
-      : spec_(spec), over_(std::move(overrides)), t0_(t0), y0_norm_(y0_norm) {}
+  Prober(const StableStepSpec& spec, std::vector<std::string> overrides, double t0,
+         const StateLayout& layout, const std::vector<double>& y0)
+      : spec_(spec), over_(std::move(overrides)), t0_(t0), layout_(layout), y0_(y0) {}
 
   // One fixed-step run of spec.steps steps at h: stable or not, and its cost per step.
   bool stable(double h, double& evals_per_step) {
@@ -49,19 +69,30 @@ class Prober {
     quiet.progress = false;
     const CaseResult r = run_case(spec_.case_file, o, quiet);
     if (r.interrupt_signal) throw SolverError("stable-step: interrupted", r.t_reached);
-    if (r.failed || r.final_state.empty()) return false;
-    const double n = norm2(r.final_state);
-    if (!std::isfinite(n) || n > spec_.growth * y0_norm_) return false;
+    if (r.failed || r.final_state.empty()) {
+      why_ = r.failed ? "solver failure" : "no final state";
+      return false;
+    }
+    if (r.final_state.size() != y0_.size()) {
+      why_ = "final state of another size";
+      return false;
+    }
+    why_ = growth_violation(layout_, y0_, r.final_state, spec_.growth);
+    if (!why_.empty()) return false;
     const long evals = r.stats.rhs_evals + r.stats.rhs_evals_implicit;
     evals_per_step = r.stats.steps > 0 ? static_cast<double>(evals) / static_cast<double>(r.stats.steps) : kNaN;
     return true;
   }
   int runs() const { return runs_; }
+  const std::string& why() const { return why_; }  // why the last unstable run was
 
  private:
   const StableStepSpec& spec_;
   std::vector<std::string> over_;
-  double t0_, y0_norm_;
+  double t0_;
+  const StateLayout& layout_;
+  const std::vector<double>& y0_;
+  std::string why_;
   int runs_ = 0;
 };
 
@@ -71,20 +102,21 @@ StableStepRow bisect(const StableStepSpec& spec, const std::string& table, Probe
   row.table = table;
   log.start(index, table);
   double lo = 0, hi = 0, cost_lo = kNaN, cost = kNaN;
+  std::string why_hi;  // what made the run at hi unstable
   // Bracket [lo stable, hi unstable] from h0.
   if (p.stable(h0, cost)) {
     lo = h0, cost_lo = cost;
     for (int k = 0; k < kMaxDoublings && hi == 0; ++k) {
       const double h = 2 * lo;
       if (p.stable(h, cost)) lo = h, cost_lo = cost;
-      else hi = h;
+      else hi = h, why_hi = p.why();
     }
   } else {
-    hi = h0;
+    hi = h0, why_hi = p.why();
     for (int k = 0; k < kMaxDoublings && lo == 0; ++k) {
       const double h = hi / 2;
       if (p.stable(h, cost)) lo = h, cost_lo = cost;
-      else hi = h;
+      else hi = h, why_hi = p.why();
     }
   }
   if (lo == 0 || hi == 0) {
@@ -95,7 +127,7 @@ StableStepRow bisect(const StableStepSpec& spec, const std::string& table, Probe
     while (hi - lo > spec.rel_tol * lo) {
       const double h = 0.5 * (lo + hi);
       if (p.stable(h, cost)) lo = h, cost_lo = cost;
-      else hi = h;
+      else hi = h, why_hi = p.why();
     }
     row.status = "ok";
     row.dt = lo;
@@ -106,7 +138,8 @@ StableStepRow bisect(const StableStepSpec& spec, const std::string& table, Probe
   row.evals_per_time = cost_lo / row.dt;
   row.runs = p.runs();
   log.done(index, table + ": dt " + fmt(row.dt, 6) + " (" + row.status + ", " +
-                      std::to_string(row.runs) + " runs)");
+                      std::to_string(row.runs) + " runs" +
+                      (why_hi.empty() ? "" : "; unstable at " + fmt(hi, 6) + ": " + why_hi) + ")");
   return row;
 }
 
@@ -114,7 +147,7 @@ void write_outputs(const StableStepSpec& spec, const StableStepResult& res) {
   std::ostringstream csv;
   csv << "# dela stable-step " << spec.case_file.string() << "\n"
       << "# stable: " << spec.steps << " fixed steps complete with ||y_N|| <= " << fmt(spec.growth)
-      << " ||y_0||; bisection to rel_tol " << fmt(spec.rel_tol) << "\n"
+      << " ||y_0||, for the whole state and each top-level block nonzero at t0; bisection to rel_tol " << fmt(spec.rel_tol) << "\n"
       << "# hint: " << res.hint_how << "\n"
       << "table,dt,dt_unstable,cfl,evals_per_step,evals_per_time,runs,status\n";
   for (const auto& r : res.rows)
@@ -136,6 +169,22 @@ void write_outputs(const StableStepSpec& spec, const StableStepResult& res) {
 
 }  // namespace
 
+std::string growth_violation(const StateLayout& layout, const std::vector<double>& y0,
+                             const std::vector<double>& yN, double growth) {
+  if (y0.size() != layout.size() || yN.size() != layout.size())
+    throw std::logic_error("growth_violation: vectors do not match the layout");
+  const double n = norm2(yN);
+  if (!std::isfinite(n)) return "non-finite state";
+  if (n > growth * norm2(y0)) return "the state";
+  const auto b0 = block_norms2(layout, y0), bN = block_norms2(layout, yN);
+  for (std::size_t k = 0; k < b0.size(); ++k) {
+    if (!(b0[k].second > 0)) continue;  // at rest at t0: only in the total
+    const double ratio = std::sqrt(bN[k].second / b0[k].second);
+    if (ratio > growth) return "block " + b0[k].first + " (x" + fmt(ratio, 3) + ")";
+  }
+  return "";
+}
+
 StableStepResult stable_step(const StableStepSpec& spec) {
   check_spec(spec);
   const std::vector<std::string> base = concat({"run.checkpoint_dt=0"}, spec.overrides);
@@ -150,6 +199,7 @@ StableStepResult stable_step(const StableStepSpec& spec) {
   std::vector<double> y0(model->size());
   model->initial_state(y0);
   const double y0_norm = norm2(y0);
+  const StateLayout& layout = model->layout();
   StableStepResult res;
   const StepHint hint = stable_step_hint(*model, cfg.real("run.t0"), y0);
   res.hint = hint.from_model ? hint.h : 0.0;
@@ -167,7 +217,7 @@ StableStepResult stable_step(const StableStepSpec& spec) {
   StudyLog log("stable-step", spec.tables.size());
   log.note("start step " + fmt(h0, 6) + " from " + res.hint_how);
   for (std::size_t i = 0; i < spec.tables.size(); ++i) {
-    Prober p(spec, table_over[i], cfg.real("run.t0"), y0_norm);
+    Prober p(spec, table_over[i], cfg.real("run.t0"), layout, y0);
     res.rows.push_back(bisect(spec, spec.tables[i], p, h0, res.hint, log, i));
   }
   if (!spec.output_dir.empty()) write_outputs(spec, res);

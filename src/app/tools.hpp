@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+namespace dela {
+class StateLayout;
+}
+
 namespace dela::tools {
 
 // --- dela compare-integrators --------------------------------------------------------------
@@ -122,7 +126,13 @@ Assessment classify(const std::vector<double>& h, const std::vector<double>& err
 // The largest fixed step at which each method runs the case stably for `steps` steps, by
 // bisection. A run at step h (t_end = t0 + steps h, fixed step) is stable when it completes
 // (no solver failure: NaN, non-physical state) and its final state stays bounded,
-//   ||y_N|| <= growth ||y_0||   (2-norm).
+//   ||y_N|| <= growth ||y_0||   (2-norm),
+// and so does each top-level block b of the model's StateLayout that is not zero at t0
+// (a nested layout such as the coupled model's "fluid.*" or "structure.*" counts as one):
+//   ||y_N,b|| <= growth ||y_0,b||.
+// The per-block test catches a slowly growing mode of a small block (the thin plate of the
+// coupled panel, whose norm is 1e-6 of the fluid's) that the whole-state norm does not see
+// (issue 16); a block at rest at t0 (mesh displacement, work) is tested in the total only.
 // For a linear problem y' = lambda y this finds |R(h lambda)|^steps = growth, so the limit is
 // found to about ln(growth) / (steps |d|R|/dh|) of the stability boundary. The bracket starts
 // at the case's stable-step hint (tool_common.hpp: the model's hint, else 3/rho(J), else
@@ -160,6 +170,10 @@ struct StableStepResult {
   std::string hint_how;
 };
 StableStepResult stable_step(const StableStepSpec& spec);
+// The boundedness test above for one run: "" if y_N is bounded, else what grew ("the state",
+// "non-finite state" or "block NAME (xRATIO)"). `layout` describes both vectors.
+std::string growth_violation(const StateLayout& layout, const std::vector<double>& y0,
+                             const std::vector<double>& yN, double growth);
 
 // --- dela work-precision --------------------------------------------------------------------
 // A work-precision study from each table's own stable step downward. stable_step() finds h_s

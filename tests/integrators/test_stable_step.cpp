@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/state_layout.hpp"
 #include "integrators/butcher_tables.hpp"
 #include "stability_function.hpp"
 #include "tools.hpp"
@@ -154,6 +155,58 @@ TEST(StableStep, WritesItsTable) {
   EXPECT_NE(text.find("CLASSICAL_RK4_4,"), std::string::npos);
   // Four stages per step (+ one initial evaluation of ARKODE over the 200 steps).
   EXPECT_NEAR(res.rows.at(0).evals_per_step, 4.0, 0.01);
+}
+
+
+// Issue 16: the growth test per top-level block. A two-block linear system stepped N times by
+// RK4 (each block an oscillator y' = [[0, w], [-w, 0]] y, advanced exactly by R(i h w)^N):
+// a dominant "fluid" block well inside the stability region, and a "structure" block 1e-3 of
+// its size (a nested layout: q and v are two blocks of one top-level block) whose frequency
+// puts h w just past RK4's imaginary-axis limit 2 sqrt(2), so that it grows by 4 over the
+// window. The whole-state norm grows by less than 1 % (the old criterion called the step
+// stable); the block test must name the structure.
+TEST(StableStep, ASlowlyGrowingSmallBlockIsUnstable) {
+  const long N = 300;
+  const auto rk4 = butcher::dela_table("CLASSICAL_RK4_4");
+  auto R = [&](double y) { return test::stability_function(rk4, 0, y, 0.0, 1.0); };
+  // h w of the structure: |R(i h w)|^N = 4 (h = 1).
+  const double w_s = first_crossing([&](double y) { return std::abs(R(y)); }, std::pow(4.0, 1.0 / N), 10.0);
+  ASSERT_GT(w_s, 2 * std::sqrt(2.0));
+  const double w_f = 0.5;  // |R|^N = 0.968
+
+  StateLayout structure;
+  structure.add("q", 1);
+  structure.add("v", 1);
+  StateLayout layout;
+  layout.add("fluid", 1, {"a", "b"});
+  layout.add_layout("structure", structure);
+  layout.add("mesh", 2);  // at rest at t0, moves: tested in the total only
+
+  // u = y1 + i y2 of each oscillator obeys u' = -i w u: u_N = conj(R(i h w))^N u_0.
+  const std::complex<double> uf0(1.0, 0.0), us0(0.0, 1e-3);
+  const std::complex<double> ufN = std::pow(std::conj(R(w_f)), double(N)) * uf0;
+  const std::complex<double> usN = std::pow(std::conj(R(w_s)), double(N)) * us0;
+  const std::vector<double> y0 = {uf0.real(), uf0.imag(), us0.real(), us0.imag(), 0.0, 0.0};
+  const std::vector<double> yN = {ufN.real(), ufN.imag(), usN.real(), usN.imag(), 1e-3, 1e-3};
+
+  auto norm = [](const std::vector<double>& y) {
+    double s = 0;
+    for (double v : y) s += v * v;
+    return std::sqrt(s);
+  };
+  EXPECT_NEAR(std::abs(usN) / std::abs(us0), 4.0, 1e-6);
+  EXPECT_LT(norm(yN), 1.01 * norm(y0)) << "the old, whole-state criterion sees no growth";
+  EXPECT_EQ(tools::growth_violation(layout, y0, yN, 2.0), "block structure (x4)");
+  // The same window with the structure inside its limit (h w = 2.8) is bounded, although the
+  // mesh block grew from zero.
+  const std::complex<double> usN2 = std::pow(std::conj(R(2.8)), double(N)) * us0;
+  const std::vector<double> yN2 = {ufN.real(), ufN.imag(), usN2.real(), usN2.imag(), 1e-3, 1e-3};
+  EXPECT_EQ(tools::growth_violation(layout, y0, yN2, 2.0), "");
+  // The whole-state test still applies.
+  std::vector<double> yN3 = yN2;
+  yN3[0] *= 3.0;
+  yN3[1] *= 3.0;
+  EXPECT_EQ(tools::growth_violation(layout, y0, yN3, 2.0), "the state");
 }
 
 }  // namespace
