@@ -61,14 +61,7 @@ class Prober {
   bool stable(double h, double& evals_per_step) {
     ++runs_;
     const double span = static_cast<double>(spec_.steps) * h;
-    std::vector<std::string> o = over_;
-    o.push_back("integrator.dt=" + fmt(h, 17));
-    o.push_back("run.t_end=" + fmt(t0_ + span, 17));
-    o.push_back("run.output_dt=" + fmt(span, 17));
-    RunOptions quiet;
-    quiet.progress = false;
-    const CaseResult r = run_case(spec_.case_file, o, quiet);
-    if (r.interrupt_signal) throw SolverError("stable-step: interrupted", r.t_reached);
+    const CaseResult r = run(h, span);
     if (r.failed || r.final_state.empty()) {
       why_ = r.failed ? "solver failure" : "no final state";
       return false;
@@ -78,6 +71,12 @@ class Prober {
       return false;
     }
     why_ = growth_violation(layout_, y0_, r.final_state, spec_.growth);
+    if (why_.rfind("block ", 0) == 0) {
+      // A block grew: the physics (a fluttering plate) or the step? The same span at h/2.
+      const CaseResult half = run(0.5 * h, span);
+      if (!half.failed && half.final_state.size() == y0_.size())
+        why_ = growth_violation(layout_, y0_, r.final_state, spec_.growth, &half.final_state);
+    }
     if (!why_.empty()) return false;
     const long evals = r.stats.rhs_evals + r.stats.rhs_evals_implicit;
     evals_per_step = r.stats.steps > 0 ? static_cast<double>(evals) / static_cast<double>(r.stats.steps) : kNaN;
@@ -87,6 +86,18 @@ class Prober {
   const std::string& why() const { return why_; }  // why the last unstable run was
 
  private:
+  CaseResult run(double h, double span) const {
+    std::vector<std::string> o = over_;
+    o.push_back("integrator.dt=" + fmt(h, 17));
+    o.push_back("run.t_end=" + fmt(t0_ + span, 17));
+    o.push_back("run.output_dt=" + fmt(span, 17));
+    RunOptions quiet;
+    quiet.progress = false;
+    CaseResult r = run_case(spec_.case_file, o, quiet);
+    if (r.interrupt_signal) throw SolverError("stable-step: interrupted", r.t_reached);
+    return r;
+  }
+
   const StableStepSpec& spec_;
   std::vector<std::string> over_;
   double t0_;
@@ -170,17 +181,26 @@ void write_outputs(const StableStepSpec& spec, const StableStepResult& res) {
 }  // namespace
 
 std::string growth_violation(const StateLayout& layout, const std::vector<double>& y0,
-                             const std::vector<double>& yN, double growth) {
-  if (y0.size() != layout.size() || yN.size() != layout.size())
+                             const std::vector<double>& yN, double growth,
+                             const std::vector<double>* y_half) {
+  if (y0.size() != layout.size() || yN.size() != layout.size() ||
+      (y_half && y_half->size() != layout.size()))
     throw std::logic_error("growth_violation: vectors do not match the layout");
   const double n = norm2(yN);
   if (!std::isfinite(n)) return "non-finite state";
   if (n > growth * norm2(y0)) return "the state";
   const auto b0 = block_norms2(layout, y0), bN = block_norms2(layout, yN);
+  const auto bH = y_half ? block_norms2(layout, *y_half) : bN;
   for (std::size_t k = 0; k < b0.size(); ++k) {
     if (!(b0[k].second > 0)) continue;  // at rest at t0: only in the total
     const double ratio = std::sqrt(bN[k].second / b0[k].second);
-    if (ratio > growth) return "block " + b0[k].first + " (x" + fmt(ratio, 3) + ")";
+    if (!(ratio <= growth)) {
+      // The growth the same span shows at h/2 is the physics': only the excess counts.
+      const double excess = y_half ? std::sqrt(bN[k].second / bH[k].second) : ratio;
+      if (!(excess <= growth))
+        return "block " + b0[k].first + " (x" + fmt(ratio, 3) +
+               (y_half ? ", x" + fmt(excess, 3) + " over h/2" : std::string()) + ")";
+    }
   }
   return "";
 }

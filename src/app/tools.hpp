@@ -129,10 +129,15 @@ Assessment classify(const std::vector<double>& h, const std::vector<double>& err
 //   ||y_N|| <= growth ||y_0||   (2-norm),
 // and so does each top-level block b of the model's StateLayout that is not zero at t0
 // (a nested layout such as the coupled model's "fluid.*" or "structure.*" counts as one):
-//   ||y_N,b|| <= growth ||y_0,b||.
+//   ||y_N,b|| <= growth ||y_0,b||,
+// unless the same span at h/2 (2 steps of h/2 per step of h) shows that growth too:
+//   ||y_N,b(h)|| <= growth ||y_2N,b(h/2)||   (the excess over the physics' own growth).
 // The per-block test catches a slowly growing mode of a small block (the thin plate of the
 // coupled panel, whose norm is 1e-6 of the fluid's) that the whole-state norm does not see
-// (issue 16); a block at rest at t0 (mesh displacement, work) is tested in the total only.
+// (issue 16); the h/2 run keeps a block that grows physically (the fluttering plate over a
+// long window) from reading as unstable. A block at rest at t0 (mesh displacement, work) is
+// tested in the total only. Found by such a test: a mode that grows enough over `steps` steps;
+// a scheme only marginally unstable (Dormand-Prince on the imaginary axis) needs more steps.
 // For a linear problem y' = lambda y this finds |R(h lambda)|^steps = growth, so the limit is
 // found to about ln(growth) / (steps |d|R|/dh|) of the stability boundary. The bracket starts
 // at the case's stable-step hint (tool_common.hpp: the model's hint, else 3/rho(J), else
@@ -171,9 +176,11 @@ struct StableStepResult {
 };
 StableStepResult stable_step(const StableStepSpec& spec);
 // The boundedness test above for one run: "" if y_N is bounded, else what grew ("the state",
-// "non-finite state" or "block NAME (xRATIO)"). `layout` describes both vectors.
+// "non-finite state" or "block NAME (xRATIO[, xEXCESS over h/2])"). `y_half`: the state of the
+// same span at h/2 (null: none, every block's growth counts). `layout` describes the vectors.
 std::string growth_violation(const StateLayout& layout, const std::vector<double>& y0,
-                             const std::vector<double>& yN, double growth);
+                             const std::vector<double>& yN, double growth,
+                             const std::vector<double>* y_half = nullptr);
 
 // --- dela work-precision --------------------------------------------------------------------
 // A work-precision study from each table's own stable step downward. stable_step() finds h_s

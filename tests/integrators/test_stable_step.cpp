@@ -164,7 +164,8 @@ TEST(StableStep, WritesItsTable) {
 // its size (a nested layout: q and v are two blocks of one top-level block) whose frequency
 // puts h w just past RK4's imaginary-axis limit 2 sqrt(2), so that it grows by 4 over the
 // window. The whole-state norm grows by less than 1 % (the old criterion called the step
-// stable); the block test must name the structure.
+// stable); the block test must name the structure, and must not name a block whose growth
+// the same span at h/2 shows too (the physics').
 TEST(StableStep, ASlowlyGrowingSmallBlockIsUnstable) {
   const long N = 300;
   const auto rk4 = butcher::dela_table("CLASSICAL_RK4_4");
@@ -207,6 +208,25 @@ TEST(StableStep, ASlowlyGrowingSmallBlockIsUnstable) {
   yN3[0] *= 3.0;
   yN3[1] *= 3.0;
   EXPECT_EQ(tools::growth_violation(layout, y0, yN3, 2.0), "the state");
+
+  // A structure that grows physically (eigenvalue i w + a, e^{a N h} = 3: a fluttering plate
+  // over a long window) at a resolved step (h w = 0.3) grows x3 at h and at h/2 (2N steps):
+  // not unstable. Past the limit (h w = w_s) it grows far more at h than at h/2, where RK4
+  // damps that frequency (|R(i w_s / 2)| = 0.96).
+  const double a = std::log(3.0) / double(N);
+  auto grown = [&](double w, double h, long n) {  // the structure block after n steps of h
+    const auto z = std::pow(std::conj(test::stability_function(rk4, 0, w, -a, h)), double(n)) * us0;
+    return std::vector<double>{ufN.real(), ufN.imag(), z.real(), z.imag(), 1e-3, 1e-3};
+  };
+  const auto slow = grown(0.3, 1.0, N), slow_half = grown(0.3, 0.5, 2 * N);
+  EXPECT_NEAR(std::hypot(slow[2], slow[3]) / 1e-3, 3.0, 0.01);
+  EXPECT_EQ(tools::growth_violation(layout, y0, slow, 2.0), "block structure (x2.99)")
+      << "without the h/2 run the physical growth reads as instability";
+  EXPECT_EQ(tools::growth_violation(layout, y0, slow, 2.0, &slow_half), "");
+  const auto fast = grown(w_s, 1.0, N), fast_half = grown(w_s, 0.5, 2 * N);
+  const std::string why = tools::growth_violation(layout, y0, fast, 2.0, &fast_half);
+  EXPECT_EQ(why.rfind("block structure (x", 0), 0u) << why;
+  EXPECT_NE(why.find("over h/2"), std::string::npos) << why;
 }
 
 }  // namespace
