@@ -1,6 +1,7 @@
 #include "plate_fe/corotational_element.hpp"
 
 #include <string>
+#include <utility>
 
 #include "fem/rotation.hpp"
 
@@ -330,9 +331,9 @@ Mat18x15 local_jacobian(const State& s, const Spin& sp) {
 // where Hd_i is the Hessian of g_i . beta_i in the director (local, rotated to global) and
 // Delta[w(delta)] varies |n|, e3, e2, |a_p|, a.e3 in w's formula (Delta|n| = e3.Delta n,
 // Delta e_k = W x e_k, Delta|a_p| = e1.Delta a - (a.e3) e2.W, Delta(a.e3) = e3.Delta a +
-// |a_p| e2.W). Assembled on xi = (a, b, theta_0..2, w, n) = X v as X^T S X, added to the S
-// given (which holds J^T H_L J on xi: add_local_hessian).
-Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp, Mat21& S) {
+// |a_p| e2.W). Added to S on xi = (a, b, theta_0..2, w, n) (both triangles, as written; only
+// the symmetric part counts: symmetrize_upper), later reduced to v = X^T xi by eliminate().
+void add_frame_terms(const State& s, const Adjoint& ad, Mat21& S) {
   enum { kA = 0, kB = 3, kW = 15, kN = 18 };
   auto blk = [&](int r, int c) { return S.block<3, 3>(r, c); };
   const Matrix3d I = Matrix3d::Identity();
@@ -385,38 +386,10 @@ Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp, 
   // T4 = (s/apn) (e3 x m).W
   blk(kA, kW) -= (1.0 / apn) * e2 * e3xm.transpose();
   blk(kN, kW) -= -(ae3 / (apn * nn)) * e2 * e3xm.transpose();
-  // X^T S X by eliminating w = Wa delta a + On delta n (Wa = e3 e2^T/|a_p|), then
-  // delta n = sum_i N_i theta_i (N_i = -[d_i]x), in 3 x 3 blocks of S (a, b, theta_0..2, w,
-  // n), in place: S R, then R^T (S R), for each elimination.
-  auto B = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };
-  enum { bA = 0, bW = 5, bN = 6 };
-  const Matrix3d Wa = sp.W.block<3, 3>(0, 0);
-  for (int P = 0; P < 7; ++P) {
-    const Matrix3d SPw = B(P, bW);
-    B(P, bA).noalias() += SPw.lazyProduct(Wa);
-    B(P, bN).noalias() += SPw.lazyProduct(sp.On);
-  }
-  const Matrix3d WaT = Wa.transpose(), OnT = sp.On.transpose();
-  for (int Q : {0, 1, 2, 3, 4, 6}) {
-    const Matrix3d SwQ = B(bW, Q);
-    B(bA, Q).noalias() += WaT.lazyProduct(SwQ);
-    B(bN, Q).noalias() += OnT.lazyProduct(SwQ);
-  }
-  Matrix3d Ni[3];
-  for (int i = 0; i < 3; ++i) Ni[i] = sp.N.block<3, 3>(0, 6 + 3 * i);
-  for (int P : {0, 1, 2, 3, 4, 6}) {
-    const Matrix3d SPn = B(P, bN);
-    for (int i = 0; i < 3; ++i) B(P, 2 + i).noalias() += SPn.lazyProduct(Ni[i]);
-  }
-  for (int i = 0; i < 3; ++i) {
-    const Matrix3d NiT = Ni[i].transpose();
-    for (int Q = 0; Q < 5; ++Q) B(2 + i, Q).noalias() += NiT.lazyProduct(B(bN, Q));
-  }
-  const Mat15 K = S.topLeftCorner<15, 15>();
-  return K;
 }
 
-// J~^T H_L J~ on the first 18 variables of xi = (a, b, theta_0..2, w, ...), added to S. Each
+// J~^T H_L J~ on the first 18 variables of xi = (a, b, theta_0..2, w, ...), added to the
+// upper blocks of S. Each
 // local dof that is not identically zero depends on one block y_g of (a, b, theta_0..2) and on
 // w: dq_L = U_g y_g + Om w (local_jacobian's rows), so with the dofs grouped by g (a: u1, w1;
 // b: u2, v2, w2; theta_i: beta_i, drilling_i; a's group padded by a zero row to three)
@@ -451,23 +424,87 @@ void add_local_hessian(const State& s, const Mat18& HL, Mat21& S) {
     Om.middleRows<2>(o) = -Jb;
     Om.row(o + 2) = -td.transpose();
   }
-  Eigen::Matrix<double, 15, 15> HU;
-  for (int h = 0; h < 5; ++h)
-    HU.middleCols<3>(3 * h).noalias() = Hp.middleCols<3>(3 * h).lazyProduct(U.middleRows<3>(3 * h));
-  const Mat15x3 HO = Hp.lazyProduct(Om);
+  // In the variables (a, b, phi_i = theta_i - w, w) only the a and b groups depend on w
+  // (Om_theta_i = -U_theta_i): G_gh = U_g^T H_gh U_h, G_gw = U_g^T sum_{h = a, b} H_gh Om_h,
+  // G_ww = sum_{g, h = a, b} Om_g^T H_gh Om_h; then back to (theta, w) by
+  // S_gw = G_gw - sum_{h in theta} G_gh, S_ww = G_ww - sum_{h in theta} (G_hw + G_wh)
+  // + sum_{g, h in theta} G_gh. Upper blocks only (g <= h): S is symmetric from here on
+  // (symmetrize_upper ran first).
+  Eigen::Matrix<double, 15, 15> HU;  // rows 0 .. 3h + 2 of column group h: H_gh U_h, g <= h
+  [&]<int... h>(std::integer_sequence<int, h...>) {
+    ((HU.block<3 * h + 3, 3>(0, 3 * h).noalias() =
+          Hp.block<3 * h + 3, 3>(0, 3 * h).lazyProduct(U.middleRows<3>(3 * h))),
+     ...);
+  }(std::make_integer_sequence<int, 5>{});
+  const Mat15x3 HO = Hp.leftCols<6>().lazyProduct(Om.topRows<6>());
+  Matrix3d G[5][5];
+  Matrix3d Gw[5];
   for (int g = 0; g < 5; ++g) {
     const auto Ug = U.middleRows<3>(3 * g).transpose();
-    for (int h = 0; h < 5; ++h)
-      S.block<3, 3>(3 * g, 3 * h).noalias() += Ug.lazyProduct(HU.block<3, 3>(3 * g, 3 * h));
-    const Matrix3d Sgw = Ug.lazyProduct(HO.middleRows<3>(3 * g));
-    S.block<3, 3>(3 * g, 15) += Sgw;
-    S.block<3, 3>(15, 3 * g) += Sgw.transpose();
+    for (int h = g; h < 5; ++h) G[g][h].noalias() = Ug.lazyProduct(HU.block<3, 3>(3 * g, 3 * h));
+    Gw[g].noalias() = Ug.lazyProduct(HO.middleRows<3>(3 * g));
   }
-  S.block<3, 3>(15, 15).noalias() += Om.transpose().lazyProduct(HO);
+  auto Gs = [&](int g, int h) -> Matrix3d { return g <= h ? G[g][h] : Matrix3d(G[h][g].transpose()); };
+  Matrix3d Sww = Om.topRows<6>().transpose().lazyProduct(HO.topRows<6>());
+  for (int g = 0; g < 5; ++g) {
+    for (int h = g; h < 5; ++h) S.block<3, 3>(3 * g, 3 * h) += G[g][h];
+    Matrix3d Sgw = Gw[g] - Gs(g, 2) - Gs(g, 3) - Gs(g, 4);
+    S.block<3, 3>(3 * g, 15) += Sgw;
+    if (g >= 2) Sww -= Gw[g] + Sgw.transpose();  // G_hw + G_wh - sum_g G_gh, h = theta_g
+  }
+  S.block<3, 3>(15, 15) += Sww;
+}
+
+// The symmetric part of S in its upper 3 x 3 blocks (P <= Q); the lower ones are not read
+// again.
+void symmetrize_upper(Mat21& S) {
+  for (int P = 0; P < 7; ++P) {
+    for (int Q = P + 1; Q < 7; ++Q)
+      S.block<3, 3>(3 * P, 3 * Q) =
+          0.5 * (S.block<3, 3>(3 * P, 3 * Q) + S.block<3, 3>(3 * Q, 3 * P).transpose());
+    const Matrix3d D = S.block<3, 3>(3 * P, 3 * P);
+    S.block<3, 3>(3 * P, 3 * P) = 0.5 * (D + D.transpose());
+  }
+}
+
+// X^T S X on the upper blocks of the symmetric S (blocks a, b, theta_0..2, w, n), eliminating
+// a block variable y = sum_P R_P x_P: with V_Q = S_yQ + S_yy R_Q / 2,
+//   S'_PQ = S_PQ + R_P^T V_Q + V_P^T R_Q
+// (the two halves of R_P^T S_yy R_Q, S_yy symmetric). First w = Wa delta a + On delta n
+// (Wa = e3 e2^T/|a_p|), then delta n = sum_i N_i theta_i (N_i = -[d_i]x). Leaves the 15 x 15
+// Kv on v = (a, b, theta_0..2) in the upper blocks 0..4.
+void eliminate(const Spin& sp, Mat21& S) {
+  auto B = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };
+  enum { bA = 0, bW = 5, bN = 6 };
+  static constexpr int kRest[6] = {0, 1, 2, 3, 4, 6};
+  const Matrix3d Wa = sp.W.block<3, 3>(0, 0), WaT = Wa.transpose(), OnT = sp.On.transpose();
+  Matrix3d V[7];
+  for (int Q : kRest) V[Q] = Q < bW ? Matrix3d(B(Q, bW).transpose()) : Matrix3d(B(bW, bN));
+  const Matrix3d hSww = 0.5 * B(bW, bW);
+  V[bA].noalias() += hSww.lazyProduct(Wa);
+  V[bN].noalias() += hSww.lazyProduct(sp.On);
+  for (int Q : kRest) B(bA, Q).noalias() += WaT.lazyProduct(V[Q]);
+  B(bA, bA).noalias() += V[bA].transpose().lazyProduct(Wa);
+  B(bN, bN).noalias() += OnT.lazyProduct(V[bN]);
+  for (int P : kRest) B(P, bN).noalias() += V[P].transpose().lazyProduct(sp.On);
+  Matrix3d N[3];
+  for (int i = 0; i < 3; ++i) N[i] = sp.N.block<3, 3>(0, 6 + 3 * i);
+  for (int Q = 0; Q < 5; ++Q) V[Q] = B(Q, bN).transpose();
+  const Matrix3d hSnn = 0.5 * B(bN, bN);
+  for (int i = 0; i < 3; ++i) V[2 + i].noalias() += hSnn.lazyProduct(N[i]);
+  for (int j = 0; j < 3; ++j) {
+    for (int P = 0; P < 2; ++P) B(P, 2 + j).noalias() += V[P].transpose().lazyProduct(N[j]);
+    for (int i = 0; i <= j; ++i) {
+      B(2 + i, 2 + j).noalias() += N[i].transpose().lazyProduct(V[2 + j]);
+      B(2 + i, 2 + j).noalias() += V[2 + i].transpose().lazyProduct(N[j]);
+    }
+  }
 }
 
 // K = M^T (J~^T H_L J~ + Ks) M + blockdiag_i sum_k wbar_ik . d2(R_i E_k)/dpsi_i^2, with
 // wbar the total adjoints of the triad vectors (the director's includes the frame's nbar).
+// M: x0 -> -(a + b), x1 -> a, x2 -> b, psi_i -> theta_i = T_i psi_i; K is written by its 21
+// upper 3 x 3 blocks in node order (x0, psi0, x1, psi1, x2, psi2) and their mirrors.
 void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K) {
   Vec18 gL;
   Mat18 HL;
@@ -476,27 +513,48 @@ void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K)
   ad.force(s, fe.data());
   const Spin sp(s);
   Mat21 S = Mat21::Zero();
+  add_frame_terms(s, ad, S);
+  symmetrize_upper(S);
   add_local_hessian(s, HL, S);
-  const Mat15 Kv = frame_second_variation(s, ad, sp, S);
-  // K M (15 x 18): columns x0 -> -(a + b), x1 -> a, x2 -> b, psi_i -> theta_i T_i.
-  Matrix3d T[3];
-  for (int i = 0; i < 3; ++i) T[i] = s.nd[i].T();
-  Eigen::Matrix<double, 15, 18> KM;
-  KM.middleCols<3>(0) = -(Kv.middleCols<3>(0) + Kv.middleCols<3>(3));
-  KM.middleCols<3>(6) = Kv.middleCols<3>(0);
-  KM.middleCols<3>(12) = Kv.middleCols<3>(3);
-  for (int i = 0; i < 3; ++i) KM.middleCols<3>(6 * i + 3).noalias() = Kv.middleCols<3>(6 + 3 * i).lazyProduct(T[i]);
-  K.middleRows<3>(0) = -(KM.middleRows<3>(0) + KM.middleRows<3>(3));
-  K.middleRows<3>(6) = KM.middleRows<3>(0);
-  K.middleRows<3>(12) = KM.middleRows<3>(3);
-  for (int i = 0; i < 3; ++i)
-    K.middleRows<3>(6 * i + 3).noalias() = T[i].transpose().lazyProduct(KM.middleRows<3>(6 + 3 * i));
+  eliminate(sp, S);
+  auto Kv = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };  // P <= Q
+  auto put = [&](int r, int c, const Matrix3d& X) {  // blocks r < c of K
+    K.block<3, 3>(3 * r, 3 * c) = X;
+    K.block<3, 3>(3 * c, 3 * r) = X.transpose();
+  };
+  auto put_diag = [&](int r, const Matrix3d& X) { K.block<3, 3>(3 * r, 3 * r) = 0.5 * (X + X.transpose()); };
+  enum { X0 = 0, P0 = 1, X1 = 2, X2 = 4 };
+  const Matrix3d Kaa = Kv(0, 0), Kab = Kv(0, 1), Kbb = Kv(1, 1);
+  const Matrix3d Kaab = Kaa + Kab.transpose(), Kabb = Kab + Kbb;  // -K(x0, x1), -K(x0, x2)
+  put_diag(X0, Kaab + Kabb);
+  put(X0, X1, -Kaab);
+  put(X0, X2, -Kabb);
+  put_diag(X1, Kaa);
+  put(X1, X2, Kab);
+  put_diag(X2, Kbb);
+  Matrix3d T[3], TT[3];
   for (int i = 0; i < 3; ++i) {
-    const Vector3d w[3] = {ad.rb[i][0], ad.rb[i][1], ad.rb[i][2] + ad.nbar};
-    K.block<3, 3>(6 * i + 3, 6 * i + 3) += s.nd[i].second(w);
+    T[i] = s.nd[i].T();
+    TT[i] = T[i].transpose();
   }
-  for (int j = 0; j < 18; ++j)
-    for (int i = 0; i < j; ++i) K(i, j) = K(j, i) = 0.5 * (K(i, j) + K(j, i));
+  for (int j = 0; j < 3; ++j) {
+    const int Pj = P0 + 2 * j;
+    const Matrix3d Ya = Kv(0, 2 + j).lazyProduct(T[j]), Yb = Kv(1, 2 + j).lazyProduct(T[j]);
+    // x_k with k <= j precede psi_j in node order; x_k with k > j follow it.
+    const Matrix3d Y0 = -(Ya + Yb);
+    put(X0, Pj, Y0);
+    if (j >= 1) put(X1, Pj, Ya); else put(Pj, X1, Ya.transpose());
+    if (j >= 2) put(X2, Pj, Yb); else put(Pj, X2, Yb.transpose());
+    for (int i = 0; i <= j; ++i) {
+      const Matrix3d Z = TT[i].lazyProduct(Matrix3d(Kv(2 + i, 2 + j).lazyProduct(T[j])));
+      if (i < j) {
+        put(P0 + 2 * i, Pj, Z);
+      } else {
+        const Vector3d w[3] = {ad.rb[j][0], ad.rb[j][1], ad.rb[j][2] + ad.nbar};
+        put_diag(Pj, Z + s.nd[j].second(w));
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -147,9 +147,12 @@ namespace {
 // over an even count (two doubles per SSE register). Rows are points' values of one function.
 // Q holds the products the Hessian's moments need: a_i a_j (rows 0-5: 00 01 02 11 12 22),
 // a_i P_k (rows 6 + 3i + k), P_k P_l (rows 15-20, the pairs in the order of rows 0-5).
+// Qt is Q transposed (one row of 22 per point, the last zero), so that the moment loop runs
+// along the 21 products with one point's weight broadcast (vectorizes; same order of sums).
 struct PointTable {
   static constexpr int n = 14;
   double a[3][n], P[3][n], w[n], Q[21][n];
+  alignas(16) double Qt[n][22];
 };
 constexpr int kPair[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
 // Row of Q (0-5, or 15-20 for P) of the unordered pair (i, j).
@@ -175,6 +178,8 @@ const PointTable& points() {
       }
       for (int i = 0; i < 3; ++i)
         for (int k = 0; k < 3; ++k) r.Q[6 + 3 * i + k][p] = r.a[i][p] * r.P[k][p];
+      for (int m = 0; m < 21; ++m) r.Qt[p][m] = r.Q[m][p];
+      r.Qt[p][21] = 0.0;
     }
     return r;
   }();
@@ -254,40 +259,40 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
   const Eigen::Matrix3d& Dm = sec_.Dm;
   const double D00 = Dm(0, 0), D01 = Dm(0, 1), D02 = Dm(0, 2), D10 = Dm(1, 0), D11 = Dm(1, 1),
                D12 = Dm(1, 2), D20 = Dm(2, 0), D21 = Dm(2, 1), D22 = Dm(2, 2);
-  alignas(16) double c00[n], c01[n], c11[n], wb0[n], wb1[n];
-  double es0 = 0.0, es1 = 0.0, es2 = 0.0;
+  // The point loops carry no reduction (the sums follow in their own loops, in the same
+  // order), so that the compiler vectorizes them over the points.
+  alignas(16) double n0[n], n1[n], n2[n], f0[n], f1[n], f2[n], wp[n];
   for (int p = 0; p < n; ++p) {
     const double b0 = B0[p], b1 = B1[p];
     const double w = t.w[p] * area_;
-    const double n0 = 0.5 * b0 * b0, n1 = 0.5 * b1 * b1, n2 = b0 * b1;
-    const double m0 = em(0) + n0, m1 = em(1) + n1, m2 = em(2) + n2;
-    const double f0 = D00 * m0 + D01 * m1 + D02 * m2;  // membrane force resultant Nf
-    const double f1 = D10 * m0 + D11 * m1 + D12 * m2;
-    const double f2 = D20 * m0 + D21 * m1 + D22 * m2;
-    es0 += w * n0;
-    es1 += w * n1;
-    es2 += w * n2;
-    s0[p] = w * (b0 * f0 + b1 * f2);
-    s1[p] = w * (b1 * f1 + b0 * f2);
-    // C_p = w (G^T Dm G + [f0 f2; f2 f1]).
-    const double g00 = (b0 * D00 + b1 * D20) * b0 + (b0 * D02 + b1 * D22) * b1;
-    const double g01 = (b0 * D01 + b1 * D21) * b1 + (b0 * D02 + b1 * D22) * b0;
-    const double g10 = (b1 * D10 + b0 * D20) * b0 + (b1 * D12 + b0 * D22) * b1;
-    const double g11 = (b1 * D11 + b0 * D21) * b1 + (b1 * D12 + b0 * D22) * b0;
-    c00[p] = w * (g00 + f0);
-    c01[p] = w * (0.5 * (g01 + g10) + f2);
-    c11[p] = w * (g11 + f1);
-    wb0[p] = w * b0;
-    wb1[p] = w * b1;
+    n0[p] = 0.5 * b0 * b0;
+    n1[p] = 0.5 * b1 * b1;
+    n2[p] = b0 * b1;
+    const double m0 = em(0) + n0[p], m1 = em(1) + n1[p], m2 = em(2) + n2[p];
+    f0[p] = D00 * m0 + D01 * m1 + D02 * m2;  // membrane force resultant Nf
+    f1[p] = D10 * m0 + D11 * m1 + D12 * m2;
+    f2[p] = D20 * m0 + D21 * m1 + D22 * m2;
+    s0[p] = w * (b0 * f0[p] + b1 * f2[p]);
+    s1[p] = w * (b1 * f1[p] + b0 * f2[p]);
+    wp[p] = w;
   }
-  double ga[3][2] = {}, gp[3][2] = {};
-  for (int k = 0; k < 3; ++k)
+  double es0 = 0.0, es1 = 0.0, es2 = 0.0;
+  for (int p = 0; p < n; ++p) {
+    es0 += wp[p] * n0[p];
+    es1 += wp[p] * n1[p];
+    es2 += wp[p] * n2[p];
+  }
+  // (ga_k, gp_k) = sum_p (a_pk, P_pk) (s0_p, s1_p), two lanes at once.
+  Eigen::Vector2d ga[3], gp[3];
+  for (int k = 0; k < 3; ++k) {
+    ga[k].setZero();
+    gp[k].setZero();
     for (int p = 0; p < n; ++p) {
-      ga[k][0] += t.a[k][p] * s0[p];
-      ga[k][1] += t.a[k][p] * s1[p];
-      gp[k][0] += t.P[k][p] * s0[p];
-      gp[k][1] += t.P[k][p] * s1[p];
+      const Eigen::Vector2d sp(s0[p], s1[p]);
+      ga[k] += t.a[k][p] * sp;
+      gp[k] += t.P[k][p] * sp;
     }
+  }
   g.segment<6>(0).noalias() += Bm_.transpose() * (Dm * Eigen::Vector3d(es0, es1, es2));
   Eigen::Vector3d gd;
   for (int k = 0; k < 3; ++k) {
@@ -297,27 +302,49 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
   }
   g.segment<9>(6).noalias() += H_.transpose().lazyProduct(gd);
   if (!H) return;
-  // Moments M[c][r] = sum_p c_p Q[r][p] and the coupling sums Sa, SP.
-  double M[3][21];
-  for (int r = 0; r < 21; ++r) {
-    double m0 = 0.0, m1 = 0.0, m2 = 0.0;
-    for (int p = 0; p < n; ++p) {
-      m0 += c00[p] * t.Q[r][p];
-      m1 += c01[p] * t.Q[r][p];
-      m2 += c11[p] * t.Q[r][p];
-    }
-    M[0][r] = m0;
-    M[1][r] = m1;
-    M[2][r] = m2;
+  alignas(16) double c00[n], c01[n], c11[n], wb0[n], wb1[n];
+  for (int p = 0; p < n; ++p) {
+    const double b0 = B0[p], b1 = B1[p], w = wp[p];
+    // C_p = w (G^T Dm G + [f0 f2; f2 f1]).
+    const double g00 = (b0 * D00 + b1 * D20) * b0 + (b0 * D02 + b1 * D22) * b1;
+    const double g01 = (b0 * D01 + b1 * D21) * b1 + (b0 * D02 + b1 * D22) * b0;
+    const double g10 = (b1 * D10 + b0 * D20) * b0 + (b1 * D12 + b0 * D22) * b1;
+    const double g11 = (b1 * D11 + b0 * D21) * b1 + (b1 * D12 + b0 * D22) * b0;
+    c00[p] = w * (g00 + f0[p]);
+    c01[p] = w * (0.5 * (g01 + g10) + f2[p]);
+    c11[p] = w * (g11 + f1[p]);
+    wb0[p] = w * b0;
+    wb1[p] = w * b1;
   }
-  double Sa0[3] = {}, Sa1[3] = {}, SP0[3] = {}, SP1[3] = {};
-  for (int k = 0; k < 3; ++k)
+  // Moments M[c][r] = sum_p c_p Q[r][p] (along r, one point at a time) and the coupling
+  // sums Sa, SP.
+  // (Blocks of two products at a time, so that the six partial sums stay in registers.)
+  alignas(16) double M[3][22];
+  for (int r = 0; r < 22; r += 2) {
+    Eigen::Vector2d m0 = Eigen::Vector2d::Zero(), m1 = m0, m2 = m0;
     for (int p = 0; p < n; ++p) {
-      Sa0[k] += wb0[p] * t.a[k][p];
-      Sa1[k] += wb1[p] * t.a[k][p];
-      SP0[k] += wb0[p] * t.P[k][p];
-      SP1[k] += wb1[p] * t.P[k][p];
+      const Eigen::Vector2d q = Eigen::Map<const Eigen::Vector2d, Eigen::Aligned16>(t.Qt[p] + r);
+      m0 += c00[p] * q;
+      m1 += c01[p] * q;
+      m2 += c11[p] * q;
     }
+    Eigen::Map<Eigen::Vector2d>(M[0] + r) = m0;
+    Eigen::Map<Eigen::Vector2d>(M[1] + r) = m1;
+    Eigen::Map<Eigen::Vector2d>(M[2] + r) = m2;
+  }
+  double Sa0[3], Sa1[3], SP0[3], SP1[3];
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Vector2d sa = Eigen::Vector2d::Zero(), sP = Eigen::Vector2d::Zero();
+    for (int p = 0; p < n; ++p) {
+      const Eigen::Vector2d wb(wb0[p], wb1[p]);
+      sa += t.a[k][p] * wb;
+      sP += t.P[k][p] * wb;
+    }
+    Sa0[k] = sa[0];
+    Sa1[k] = sa[1];
+    SP0[k] = sP[0];
+    SP1[k] = sP[1];
+  }
   // Hessian in z: Hss (bx, by; 6 x 6), Hsd (6 x 3), Hdd (3 x 3).
   Eigen::Matrix<double, 6, 6> Hss;
   Eigen::Matrix<double, 6, 3> Hsd;
@@ -360,7 +387,13 @@ void LocalTriangle::gradient_hessian(const Vec18& q, bool nonlinear, Vec18& g, M
     Gd(2, k) = Ck * SP1[k] + Sk * SP0[k];
   }
   Gq.noalias() += Gd.lazyProduct(H_);
-  const Eigen::Matrix<double, 6, 9> Kmb = Bm_.transpose() * (Dm * Gq);
+  // Bm^T X by its nonzeros (each column of Bm has two: (Nx, Ny) in rows (0, 2) or (2, 1)).
+  const Eigen::Matrix<double, 3, 9> X = Dm.lazyProduct(Gq);
+  Eigen::Matrix<double, 6, 9> Kmb;
+  for (int i = 0; i < 3; ++i) {
+    Kmb.row(2 * i) = Nx_[std::size_t(i)] * X.row(0) + Ny_[std::size_t(i)] * X.row(2);
+    Kmb.row(2 * i + 1) = Ny_[std::size_t(i)] * X.row(1) + Nx_[std::size_t(i)] * X.row(2);
+  }
   H->block<6, 9>(0, 6) += Kmb;
   H->block<9, 6>(6, 0) += Kmb.transpose();
 }

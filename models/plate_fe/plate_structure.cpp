@@ -89,6 +89,15 @@ PlateStructure::PlateStructure(PlateSetup setup) : setup_(std::move(setup)) {
         }
         escatter_[e][18 * a + b] = pos;
       }
+  erun_.resize(ne);
+  for (std::size_t e = 0; e < ne; ++e)
+    for (int a = 0; a < 18; ++a)
+      for (int b = 0; b < 3; ++b) {
+        const int p0 = escatter_[e][18 * a + 6 * b];
+        bool run = p0 >= 0;
+        for (int k = 1; k < 6 && run; ++k) run = escatter_[e][18 * a + 6 * b + k] == p0 + k;
+        erun_[e][3 * a + b] = run ? p0 : -1;
+      }
 
   // Mass (constant) and linear stiffness.
   M_ = pattern_;
@@ -172,11 +181,19 @@ void PlateStructure::scatter(std::size_t e, const Vec18& fe, const Mat18* Ke, Ei
     const int i = edofs_[e][a];
     if (i < 0) continue;
     f(i) += fe(a);
-    if (K)
-      for (int b = 0; b < 18; ++b) {
-        const int pos = escatter_[e][18 * a + b];
-        if (pos >= 0) K->valuePtr()[pos] += (*Ke)(a, b);
+    if (!K) continue;
+    double* v = K->valuePtr();
+    for (int nb = 0; nb < 3; ++nb) {
+      const int p0 = erun_[e][3 * a + nb];
+      if (p0 >= 0) {
+        for (int k = 0; k < 6; ++k) v[p0 + k] += (*Ke)(a, 6 * nb + k);
+        continue;
       }
+      for (int b = 6 * nb; b < 6 * nb + 6; ++b) {
+        const int pos = escatter_[e][18 * a + b];
+        if (pos >= 0) v[pos] += (*Ke)(a, b);
+      }
+    }
   }
 }
 
@@ -285,7 +302,7 @@ SpMat PlateStructure::assemble(
 double structure_bytes_estimate(double nodes, double elements) {
   const double per_element =
       double(sizeof(LocalTriangle) + sizeof(ElementRef) + sizeof(Mat18) + sizeof(std::array<int, 18>) +
-             sizeof(std::array<int, 324>) + 324 * sizeof(Eigen::Triplet<double, int>));
+             sizeof(std::array<int, 324>) + sizeof(std::array<int, 54>) + 324 * sizeof(Eigen::Triplet<double, int>));
   const double nnz = 36.0 * (nodes + 2.0 * (nodes + elements));
   return elements * per_element + 3.0 * nnz * double(sizeof(double) + sizeof(int));
 }

@@ -114,6 +114,10 @@ class PlateStructure {
   std::size_t n_free_ = 0;
   std::vector<std::array<int, 18>> edofs_;      // free index or -1
   std::vector<std::array<int, 324>> escatter_;  // position in pattern values or -1
+  // Per element row a and node b: the position of K(edofs[a], edofs[6b]) when the six entries
+  // of node b in that row are free and consecutive in the pattern (then scattered as one run
+  // of six, without reading escatter_), else -1.
+  std::vector<std::array<int, 54>> erun_;
   SpMat pattern_, M_, K0_;
   Eigen::VectorXd Ml_;
 };
