@@ -53,6 +53,40 @@ inline void h_values(double t, double& H, double& dH) {
   dH = (1.0 / (1.0 + t) - H) / (2.0 * t);
 }
 
+// A, B and H with their first two derivatives, for the tangent: the series of rotation.hpp cut
+// to eight terms where that is exact to rounding (the full ones have 12 and 30 terms, a long
+// dependent chain ahead of everything else; the closed forms and long series elsewhere).
+// Cut-off errors, relative: A, B below c = 0.1: the ninth term of A'' is 56 c^6/17! < 2e-19
+// of A'' = -1/60; H below t = 1e-4: H'' = 2 sum n(n-1)(-t)^(n-2)/(2n+1)/2, ninth term
+// 56 t^6/17 < 4e-24 against H'' = 0.4.
+template <std::size_t K, std::size_t M>
+constexpr std::array<double, K> head(const std::array<double, M>& a) {
+  std::array<double, K> h{};
+  for (std::size_t n = 0; n < K; ++n) h[n] = a[n];
+  return h;
+}
+inline constexpr auto kShortA = head<8>(fem::detail::kSeriesA);
+inline constexpr auto kShortB = head<8>(fem::detail::kSeriesB);
+inline constexpr auto kShortH = head<8>(fem::detail::kSeriesH);
+
+inline void rot_AB2(double c, double& A, double& dA, double& d2A, double& B, double& dB, double& d2B) {
+  if (c < 0.1) {
+    fem::detail::series(kShortA, c, A, dA, d2A);
+    fem::detail::series(kShortB, c, B, dB, d2B);
+    return;
+  }
+  fem::rot_A(c, A, dA, d2A);
+  fem::rot_B(c, B, dB, d2B);
+}
+
+inline void h_values2(double t, double& H, double& dH, double& d2H) {
+  if (t < 1e-4) {
+    fem::detail::series(kShortH, t, H, dH, d2H);
+    return;
+  }
+  fem::local_rotation_factor(t, H, dH, d2H);
+}
+
 // One node: R(psi) E_k = E_k + A psi x E_k + B psi x (psi x E_k) (rotation.hpp) and the
 // spin map T: delta(R E_k) = (T delta psi) x R E_k, T = I + B [psi]x + C [psi]x^2,
 // C = (1 - A)/c (the left Jacobian of the rotation vector).
@@ -66,8 +100,7 @@ struct Node {
         E{ref.E1, ref.E2, ref.E3} {
     c = psi.squaredNorm();
     if (second) {
-      fem::rot_A(c, A, dA, d2A);
-      fem::rot_B(c, B, dB, d2B);
+      rot_AB2(c, A, dA, d2A, B, dB, d2B);
     } else {
       values(c, A, B);
     }
@@ -125,9 +158,10 @@ struct Node {
 struct State {
   Node nd[3];
   Vector3d a, b, e1, e2, e3;
-  double nn = 0, apn = 0, ae3 = 0;
+  double nn = 0, apn = 0, ae3 = 0, inn = 0, iapn = 0;  // inn = 1/|n|, iapn = 1/|a_p|
   Vector3d dl[3];
   Vector2d u[3];
+  double iz[3];  // 1/dz
   double h[3], dh[3], d2h[3];
   Vec18 qL;
 
@@ -142,13 +176,15 @@ struct State {
     b = x[2] - x[0];
     const Vector3d n = nd[0].r[2] + nd[1].r[2] + nd[2].r[2];
     nn = n.norm();
-    e3 = n / nn;
+    inn = 1.0 / nn;  // (reciprocals: a division is a long-latency step of this chain)
+    e3 = n * inn;
     ae3 = a.dot(e3);
     const Vector3d ap = a - ae3 * e3;
     apn = ap.norm();
     if (!(apn > 1e-12 * a.norm()))
       throw RecoverableStateError("plate element edge parallel to its mean director");
-    e1 = ap / apn;
+    iapn = 1.0 / apn;
+    e1 = ap * iapn;
     e2 = e3.cross(e1);
     if (!(a.cross(b).dot(e3) > 0))
       throw RecoverableStateError("plate element collapsed or inverted against its directors");
@@ -165,9 +201,10 @@ struct State {
         throw RecoverableStateError("plate director rotated more than " +
                                     std::to_string(kMaxLocalRotation) +
                                     " rad relative to its element (non-physical state)");
-      u[i] = dl[i].head<2>() / dl[i].z();
+      iz[i] = 1.0 / dl[i].z();
+      u[i] = dl[i].head<2>() * iz[i];
       if (second)
-        fem::local_rotation_factor(u[i].squaredNorm(), h[i], dh[i], d2h[i]);
+        h_values2(u[i].squaredNorm(), h[i], dh[i], d2h[i]);
       else
         h_values(u[i].squaredNorm(), h[i], dh[i]);
       qL.segment<2>(7 + 3 * i) = h[i] * u[i];  // beta_x', beta_y'
@@ -182,7 +219,7 @@ struct State {
   }
   // d beta_i / d d'_i (2 x 3): (h I + 2h' u u^T) [I/dz, -u/dz].
   Eigen::Matrix<double, 2, 3> beta_jacobian(int i) const {
-    const double iz = 1.0 / dl[i].z();
+    const double iz = this->iz[i];
     const Eigen::Matrix2d Bu = h[i] * Eigen::Matrix2d::Identity() + 2.0 * dh[i] * u[i] * u[i].transpose();
     Eigen::Matrix<double, 2, 3> J;
     J.leftCols<2>() = iz * Bu;
@@ -194,7 +231,7 @@ struct State {
   //   Huu = 2h'(g u^T + u g^T) + 2h'(g.u) I + 4h''(g.u) u u^T,  gam = h g + 2h'(u.g) u,
   //   d2u_j: -1/dz^2 in (j, z) and (z, j), 2 u_j/dz^2 in (z, z).
   Matrix3d beta_hessian(int i, const Vector2d& g) const {
-    const double iz = 1.0 / dl[i].z(), gu = g.dot(u[i]);
+    const double iz = this->iz[i], gu = g.dot(u[i]);
     const Vector2d gam = h[i] * g + 2.0 * dh[i] * gu * u[i];
     Eigen::Matrix2d Huu = 2.0 * dh[i] * (g * u[i].transpose() + u[i] * g.transpose()) +
                           4.0 * d2h[i] * gu * u[i] * u[i].transpose();
@@ -245,7 +282,7 @@ struct Adjoint {
       g[i] = gL.segment<2>(7 + 3 * i);
       const Vector2d& u = s.u[i];
       gam[i] = s.h[i] * g[i] + 2.0 * s.dh[i] * u.dot(g[i]) * u;
-      const double iz = 1.0 / s.dl[i].z();
+      const double iz = s.iz[i];
       rb[i][2] = L * Vector3d(iz * gam[i].x(), iz * gam[i].y(), -iz * gam[i].dot(u));
       const double gd = 0.5 * gL(15 + i);
       rb[i][0] = gd * s.e2;
@@ -255,11 +292,11 @@ struct Adjoint {
       m += mi[i];
     }
     const double m3 = m.dot(s.e3);
-    nbar = -m.cross(s.e3) / s.nn + (m3 * s.ae3 / (s.apn * s.nn)) * s.e2;
+    nbar = -m.cross(s.e3) * s.inn + (m3 * s.ae3 * s.iapn * s.inn) * s.e2;
   }
 
   void force(const State& s, double* f) const {
-    const Vector3d at = ab - (m.dot(s.e3) / s.apn) * s.e2;
+    const Vector3d at = ab - (m.dot(s.e3) * s.iapn) * s.e2;
     const Vector3d x0 = -(at + bb);
     for (int c = 0; c < 3; ++c) {
       f[c] = x0(c);
@@ -281,10 +318,10 @@ struct Spin {
   Eigen::Matrix<double, 3, 15> W, N;  // w = W v, delta n = N v
   Matrix3d On;
   explicit Spin(const State& s) {
-    On = skew(s.e3) / s.nn - (s.ae3 / (s.apn * s.nn)) * s.e3 * s.e2.transpose();
+    On = skew(s.e3) * s.inn - (s.ae3 * s.iapn * s.inn) * s.e3 * s.e2.transpose();
     W.setZero();
     N.setZero();
-    W.block<3, 3>(0, 0) = s.e3 * s.e2.transpose() / s.apn;
+    W.block<3, 3>(0, 0) = s.e3 * (s.iapn * s.e2).transpose();
     for (int i = 0; i < 3; ++i) {
       const Matrix3d dx = skew(s.nd[i].r[2]);
       N.block<3, 3>(0, 6 + 3 * i) = -dx;
