@@ -555,11 +555,13 @@ void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K)
   add_local_hessian(s, HL, S);
   eliminate(sp, S);
   auto Kv = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };  // P <= Q
-  auto put = [&](int r, int c, const Matrix3d& X) {  // blocks r < c of K
+  auto put = [&](int r, int c, const Matrix3d& X) __attribute__((always_inline)) {  // r < c
     K.block<3, 3>(3 * r, 3 * c) = X;
     K.block<3, 3>(3 * c, 3 * r) = X.transpose();
   };
-  auto put_diag = [&](int r, const Matrix3d& X) { K.block<3, 3>(3 * r, 3 * r) = 0.5 * (X + X.transpose()); };
+  auto put_diag = [&](int r, const Matrix3d& X) __attribute__((always_inline)) {
+    K.block<3, 3>(3 * r, 3 * r) = 0.5 * (X + X.transpose());
+  };
   enum { X0 = 0, P0 = 1, X1 = 2, X2 = 4 };
   const Matrix3d Kaa = Kv(0, 0), Kab = Kv(0, 1), Kbb = Kv(1, 1);
   const Matrix3d Kaab = Kaa + Kab.transpose(), Kabb = Kab + Kbb;  // -K(x0, x1), -K(x0, x2)

@@ -256,7 +256,9 @@ int main(int argc, char** argv) {
         "\nE = 7e10\nnu = 0.3\nrho = 2700\nthickness = 0.01\nmass = lumped\n"
         "supports = root: all\npressure = 1e3\nprobe = tip_leading\n";
     t0 = Clock::now();
-    if (dynamic) run_case_text(text, "bench", {}, RunOptions{{}, {}, false});
+    RunOptions quiet;
+    quiet.progress = false;
+    if (dynamic) run_case_text(text, "bench", {}, quiet);
     const double tdyn = dynamic ? seconds_since(t0) : 0.0;
     const KernelRates kr = previous_rates(s, q);
     const double force_rate = ne / tf / 1e6, tangent_rate = ne / tk / 1e6;
