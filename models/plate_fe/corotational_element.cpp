@@ -1,6 +1,7 @@
 #include "plate_fe/corotational_element.hpp"
 
 #include <string>
+#include <utility>
 
 #include "fem/rotation.hpp"
 
@@ -52,6 +53,40 @@ inline void h_values(double t, double& H, double& dH) {
   dH = (1.0 / (1.0 + t) - H) / (2.0 * t);
 }
 
+// A, B and H with their first two derivatives, for the tangent: the series of rotation.hpp cut
+// to eight terms where that is exact to rounding (the full ones have 12 and 30 terms, a long
+// dependent chain ahead of everything else; the closed forms and long series elsewhere).
+// Cut-off errors, relative: A, B below c = 0.1: the ninth term of A'' is 56 c^6/17! < 2e-19
+// of A'' = -1/60; H below t = 1e-4: H'' = 2 sum n(n-1)(-t)^(n-2)/(2n+1)/2, ninth term
+// 56 t^6/17 < 4e-24 against H'' = 0.4.
+template <std::size_t K, std::size_t M>
+constexpr std::array<double, K> head(const std::array<double, M>& a) {
+  std::array<double, K> h{};
+  for (std::size_t n = 0; n < K; ++n) h[n] = a[n];
+  return h;
+}
+inline constexpr auto kShortA = head<8>(fem::detail::kSeriesA);
+inline constexpr auto kShortB = head<8>(fem::detail::kSeriesB);
+inline constexpr auto kShortH = head<8>(fem::detail::kSeriesH);
+
+inline void rot_AB2(double c, double& A, double& dA, double& d2A, double& B, double& dB, double& d2B) {
+  if (c < 0.1) {
+    fem::detail::series(kShortA, c, A, dA, d2A);
+    fem::detail::series(kShortB, c, B, dB, d2B);
+    return;
+  }
+  fem::rot_A(c, A, dA, d2A);
+  fem::rot_B(c, B, dB, d2B);
+}
+
+inline void h_values2(double t, double& H, double& dH, double& d2H) {
+  if (t < 1e-4) {
+    fem::detail::series(kShortH, t, H, dH, d2H);
+    return;
+  }
+  fem::local_rotation_factor(t, H, dH, d2H);
+}
+
 // One node: R(psi) E_k = E_k + A psi x E_k + B psi x (psi x E_k) (rotation.hpp) and the
 // spin map T: delta(R E_k) = (T delta psi) x R E_k, T = I + B [psi]x + C [psi]x^2,
 // C = (1 - A)/c (the left Jacobian of the rotation vector).
@@ -65,8 +100,7 @@ struct Node {
         E{ref.E1, ref.E2, ref.E3} {
     c = psi.squaredNorm();
     if (second) {
-      fem::rot_A(c, A, dA, d2A);
-      fem::rot_B(c, B, dB, d2B);
+      rot_AB2(c, A, dA, d2A, B, dB, d2B);
     } else {
       values(c, A, B);
     }
@@ -124,9 +158,10 @@ struct Node {
 struct State {
   Node nd[3];
   Vector3d a, b, e1, e2, e3;
-  double nn = 0, apn = 0, ae3 = 0;
+  double nn = 0, apn = 0, ae3 = 0, inn = 0, iapn = 0;  // inn = 1/|n|, iapn = 1/|a_p|
   Vector3d dl[3];
   Vector2d u[3];
+  double iz[3];  // 1/dz
   double h[3], dh[3], d2h[3];
   Vec18 qL;
 
@@ -141,13 +176,15 @@ struct State {
     b = x[2] - x[0];
     const Vector3d n = nd[0].r[2] + nd[1].r[2] + nd[2].r[2];
     nn = n.norm();
-    e3 = n / nn;
+    inn = 1.0 / nn;  // (reciprocals: a division is a long-latency step of this chain)
+    e3 = n * inn;
     ae3 = a.dot(e3);
     const Vector3d ap = a - ae3 * e3;
     apn = ap.norm();
     if (!(apn > 1e-12 * a.norm()))
       throw RecoverableStateError("plate element edge parallel to its mean director");
-    e1 = ap / apn;
+    iapn = 1.0 / apn;
+    e1 = ap * iapn;
     e2 = e3.cross(e1);
     if (!(a.cross(b).dot(e3) > 0))
       throw RecoverableStateError("plate element collapsed or inverted against its directors");
@@ -164,9 +201,10 @@ struct State {
         throw RecoverableStateError("plate director rotated more than " +
                                     std::to_string(kMaxLocalRotation) +
                                     " rad relative to its element (non-physical state)");
-      u[i] = dl[i].head<2>() / dl[i].z();
+      iz[i] = 1.0 / dl[i].z();
+      u[i] = dl[i].head<2>() * iz[i];
       if (second)
-        fem::local_rotation_factor(u[i].squaredNorm(), h[i], dh[i], d2h[i]);
+        h_values2(u[i].squaredNorm(), h[i], dh[i], d2h[i]);
       else
         h_values(u[i].squaredNorm(), h[i], dh[i]);
       qL.segment<2>(7 + 3 * i) = h[i] * u[i];  // beta_x', beta_y'
@@ -181,7 +219,7 @@ struct State {
   }
   // d beta_i / d d'_i (2 x 3): (h I + 2h' u u^T) [I/dz, -u/dz].
   Eigen::Matrix<double, 2, 3> beta_jacobian(int i) const {
-    const double iz = 1.0 / dl[i].z();
+    const double iz = this->iz[i];
     const Eigen::Matrix2d Bu = h[i] * Eigen::Matrix2d::Identity() + 2.0 * dh[i] * u[i] * u[i].transpose();
     Eigen::Matrix<double, 2, 3> J;
     J.leftCols<2>() = iz * Bu;
@@ -193,7 +231,7 @@ struct State {
   //   Huu = 2h'(g u^T + u g^T) + 2h'(g.u) I + 4h''(g.u) u u^T,  gam = h g + 2h'(u.g) u,
   //   d2u_j: -1/dz^2 in (j, z) and (z, j), 2 u_j/dz^2 in (z, z).
   Matrix3d beta_hessian(int i, const Vector2d& g) const {
-    const double iz = 1.0 / dl[i].z(), gu = g.dot(u[i]);
+    const double iz = this->iz[i], gu = g.dot(u[i]);
     const Vector2d gam = h[i] * g + 2.0 * dh[i] * gu * u[i];
     Eigen::Matrix2d Huu = 2.0 * dh[i] * (g * u[i].transpose() + u[i] * g.transpose()) +
                           4.0 * d2h[i] * gu * u[i] * u[i].transpose();
@@ -244,7 +282,7 @@ struct Adjoint {
       g[i] = gL.segment<2>(7 + 3 * i);
       const Vector2d& u = s.u[i];
       gam[i] = s.h[i] * g[i] + 2.0 * s.dh[i] * u.dot(g[i]) * u;
-      const double iz = 1.0 / s.dl[i].z();
+      const double iz = s.iz[i];
       rb[i][2] = L * Vector3d(iz * gam[i].x(), iz * gam[i].y(), -iz * gam[i].dot(u));
       const double gd = 0.5 * gL(15 + i);
       rb[i][0] = gd * s.e2;
@@ -254,11 +292,11 @@ struct Adjoint {
       m += mi[i];
     }
     const double m3 = m.dot(s.e3);
-    nbar = -m.cross(s.e3) / s.nn + (m3 * s.ae3 / (s.apn * s.nn)) * s.e2;
+    nbar = -m.cross(s.e3) * s.inn + (m3 * s.ae3 * s.iapn * s.inn) * s.e2;
   }
 
   void force(const State& s, double* f) const {
-    const Vector3d at = ab - (m.dot(s.e3) / s.apn) * s.e2;
+    const Vector3d at = ab - (m.dot(s.e3) * s.iapn) * s.e2;
     const Vector3d x0 = -(at + bb);
     for (int c = 0; c < 3; ++c) {
       f[c] = x0(c);
@@ -280,10 +318,10 @@ struct Spin {
   Eigen::Matrix<double, 3, 15> W, N;  // w = W v, delta n = N v
   Matrix3d On;
   explicit Spin(const State& s) {
-    On = skew(s.e3) / s.nn - (s.ae3 / (s.apn * s.nn)) * s.e3 * s.e2.transpose();
+    On = skew(s.e3) * s.inn - (s.ae3 * s.iapn * s.inn) * s.e3 * s.e2.transpose();
     W.setZero();
     N.setZero();
-    W.block<3, 3>(0, 0) = s.e3 * s.e2.transpose() / s.apn;
+    W.block<3, 3>(0, 0) = s.e3 * (s.iapn * s.e2).transpose();
     for (int i = 0; i < 3; ++i) {
       const Matrix3d dx = skew(s.nd[i].r[2]);
       N.block<3, 3>(0, 6 + 3 * i) = -dx;
@@ -330,9 +368,9 @@ Mat18x15 local_jacobian(const State& s, const Spin& sp) {
 // where Hd_i is the Hessian of g_i . beta_i in the director (local, rotated to global) and
 // Delta[w(delta)] varies |n|, e3, e2, |a_p|, a.e3 in w's formula (Delta|n| = e3.Delta n,
 // Delta e_k = W x e_k, Delta|a_p| = e1.Delta a - (a.e3) e2.W, Delta(a.e3) = e3.Delta a +
-// |a_p| e2.W). Assembled on xi = (a, b, theta_0..2, w, n) = X v as X^T S X, added to the S
-// given (which holds J^T H_L J on xi: add_local_hessian).
-Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp, Mat21& S) {
+// |a_p| e2.W). Added to S on xi = (a, b, theta_0..2, w, n) (both triangles, as written; only
+// the symmetric part counts: symmetrize_upper), later reduced to v = X^T xi by eliminate().
+void add_frame_terms(const State& s, const Adjoint& ad, Mat21& S) {
   enum { kA = 0, kB = 3, kW = 15, kN = 18 };
   auto blk = [&](int r, int c) { return S.block<3, 3>(r, c); };
   const Matrix3d I = Matrix3d::Identity();
@@ -385,38 +423,10 @@ Mat15 frame_second_variation(const State& s, const Adjoint& ad, const Spin& sp, 
   // T4 = (s/apn) (e3 x m).W
   blk(kA, kW) -= (1.0 / apn) * e2 * e3xm.transpose();
   blk(kN, kW) -= -(ae3 / (apn * nn)) * e2 * e3xm.transpose();
-  // X^T S X by eliminating w = Wa delta a + On delta n (Wa = e3 e2^T/|a_p|), then
-  // delta n = sum_i N_i theta_i (N_i = -[d_i]x), in 3 x 3 blocks of S (a, b, theta_0..2, w,
-  // n), in place: S R, then R^T (S R), for each elimination.
-  auto B = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };
-  enum { bA = 0, bW = 5, bN = 6 };
-  const Matrix3d Wa = sp.W.block<3, 3>(0, 0);
-  for (int P = 0; P < 7; ++P) {
-    const Matrix3d SPw = B(P, bW);
-    B(P, bA).noalias() += SPw.lazyProduct(Wa);
-    B(P, bN).noalias() += SPw.lazyProduct(sp.On);
-  }
-  const Matrix3d WaT = Wa.transpose(), OnT = sp.On.transpose();
-  for (int Q : {0, 1, 2, 3, 4, 6}) {
-    const Matrix3d SwQ = B(bW, Q);
-    B(bA, Q).noalias() += WaT.lazyProduct(SwQ);
-    B(bN, Q).noalias() += OnT.lazyProduct(SwQ);
-  }
-  Matrix3d Ni[3];
-  for (int i = 0; i < 3; ++i) Ni[i] = sp.N.block<3, 3>(0, 6 + 3 * i);
-  for (int P : {0, 1, 2, 3, 4, 6}) {
-    const Matrix3d SPn = B(P, bN);
-    for (int i = 0; i < 3; ++i) B(P, 2 + i).noalias() += SPn.lazyProduct(Ni[i]);
-  }
-  for (int i = 0; i < 3; ++i) {
-    const Matrix3d NiT = Ni[i].transpose();
-    for (int Q = 0; Q < 5; ++Q) B(2 + i, Q).noalias() += NiT.lazyProduct(B(bN, Q));
-  }
-  const Mat15 K = S.topLeftCorner<15, 15>();
-  return K;
 }
 
-// J~^T H_L J~ on the first 18 variables of xi = (a, b, theta_0..2, w, ...), added to S. Each
+// J~^T H_L J~ on the first 18 variables of xi = (a, b, theta_0..2, w, ...), added to the
+// upper blocks of S. Each
 // local dof that is not identically zero depends on one block y_g of (a, b, theta_0..2) and on
 // w: dq_L = U_g y_g + Om w (local_jacobian's rows), so with the dofs grouped by g (a: u1, w1;
 // b: u2, v2, w2; theta_i: beta_i, drilling_i; a's group padded by a zero row to three)
@@ -451,23 +461,87 @@ void add_local_hessian(const State& s, const Mat18& HL, Mat21& S) {
     Om.middleRows<2>(o) = -Jb;
     Om.row(o + 2) = -td.transpose();
   }
-  Eigen::Matrix<double, 15, 15> HU;
-  for (int h = 0; h < 5; ++h)
-    HU.middleCols<3>(3 * h).noalias() = Hp.middleCols<3>(3 * h).lazyProduct(U.middleRows<3>(3 * h));
-  const Mat15x3 HO = Hp.lazyProduct(Om);
+  // In the variables (a, b, phi_i = theta_i - w, w) only the a and b groups depend on w
+  // (Om_theta_i = -U_theta_i): G_gh = U_g^T H_gh U_h, G_gw = U_g^T sum_{h = a, b} H_gh Om_h,
+  // G_ww = sum_{g, h = a, b} Om_g^T H_gh Om_h; then back to (theta, w) by
+  // S_gw = G_gw - sum_{h in theta} G_gh, S_ww = G_ww - sum_{h in theta} (G_hw + G_wh)
+  // + sum_{g, h in theta} G_gh. Upper blocks only (g <= h): S is symmetric from here on
+  // (symmetrize_upper ran first).
+  Eigen::Matrix<double, 15, 15> HU;  // rows 0 .. 3h + 2 of column group h: H_gh U_h, g <= h
+  [&]<int... h>(std::integer_sequence<int, h...>) {
+    ((HU.block<3 * h + 3, 3>(0, 3 * h).noalias() =
+          Hp.block<3 * h + 3, 3>(0, 3 * h).lazyProduct(U.middleRows<3>(3 * h))),
+     ...);
+  }(std::make_integer_sequence<int, 5>{});
+  const Mat15x3 HO = Hp.leftCols<6>().lazyProduct(Om.topRows<6>());
+  Matrix3d G[5][5];
+  Matrix3d Gw[5];
   for (int g = 0; g < 5; ++g) {
     const auto Ug = U.middleRows<3>(3 * g).transpose();
-    for (int h = 0; h < 5; ++h)
-      S.block<3, 3>(3 * g, 3 * h).noalias() += Ug.lazyProduct(HU.block<3, 3>(3 * g, 3 * h));
-    const Matrix3d Sgw = Ug.lazyProduct(HO.middleRows<3>(3 * g));
-    S.block<3, 3>(3 * g, 15) += Sgw;
-    S.block<3, 3>(15, 3 * g) += Sgw.transpose();
+    for (int h = g; h < 5; ++h) G[g][h].noalias() = Ug.lazyProduct(HU.block<3, 3>(3 * g, 3 * h));
+    Gw[g].noalias() = Ug.lazyProduct(HO.middleRows<3>(3 * g));
   }
-  S.block<3, 3>(15, 15).noalias() += Om.transpose().lazyProduct(HO);
+  auto Gs = [&](int g, int h) -> Matrix3d { return g <= h ? G[g][h] : Matrix3d(G[h][g].transpose()); };
+  Matrix3d Sww = Om.topRows<6>().transpose().lazyProduct(HO.topRows<6>());
+  for (int g = 0; g < 5; ++g) {
+    for (int h = g; h < 5; ++h) S.block<3, 3>(3 * g, 3 * h) += G[g][h];
+    Matrix3d Sgw = Gw[g] - Gs(g, 2) - Gs(g, 3) - Gs(g, 4);
+    S.block<3, 3>(3 * g, 15) += Sgw;
+    if (g >= 2) Sww -= Gw[g] + Sgw.transpose();  // G_hw + G_wh - sum_g G_gh, h = theta_g
+  }
+  S.block<3, 3>(15, 15) += Sww;
+}
+
+// The symmetric part of S in its upper 3 x 3 blocks (P <= Q); the lower ones are not read
+// again.
+void symmetrize_upper(Mat21& S) {
+  for (int P = 0; P < 7; ++P) {
+    for (int Q = P + 1; Q < 7; ++Q)
+      S.block<3, 3>(3 * P, 3 * Q) =
+          0.5 * (S.block<3, 3>(3 * P, 3 * Q) + S.block<3, 3>(3 * Q, 3 * P).transpose());
+    const Matrix3d D = S.block<3, 3>(3 * P, 3 * P);
+    S.block<3, 3>(3 * P, 3 * P) = 0.5 * (D + D.transpose());
+  }
+}
+
+// X^T S X on the upper blocks of the symmetric S (blocks a, b, theta_0..2, w, n), eliminating
+// a block variable y = sum_P R_P x_P: with V_Q = S_yQ + S_yy R_Q / 2,
+//   S'_PQ = S_PQ + R_P^T V_Q + V_P^T R_Q
+// (the two halves of R_P^T S_yy R_Q, S_yy symmetric). First w = Wa delta a + On delta n
+// (Wa = e3 e2^T/|a_p|), then delta n = sum_i N_i theta_i (N_i = -[d_i]x). Leaves the 15 x 15
+// Kv on v = (a, b, theta_0..2) in the upper blocks 0..4.
+void eliminate(const Spin& sp, Mat21& S) {
+  auto B = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };
+  enum { bA = 0, bW = 5, bN = 6 };
+  static constexpr int kRest[6] = {0, 1, 2, 3, 4, 6};
+  const Matrix3d Wa = sp.W.block<3, 3>(0, 0), WaT = Wa.transpose(), OnT = sp.On.transpose();
+  Matrix3d V[7];
+  for (int Q : kRest) V[Q] = Q < bW ? Matrix3d(B(Q, bW).transpose()) : Matrix3d(B(bW, bN));
+  const Matrix3d hSww = 0.5 * B(bW, bW);
+  V[bA].noalias() += hSww.lazyProduct(Wa);
+  V[bN].noalias() += hSww.lazyProduct(sp.On);
+  for (int Q : kRest) B(bA, Q).noalias() += WaT.lazyProduct(V[Q]);
+  B(bA, bA).noalias() += V[bA].transpose().lazyProduct(Wa);
+  B(bN, bN).noalias() += OnT.lazyProduct(V[bN]);
+  for (int P : kRest) B(P, bN).noalias() += V[P].transpose().lazyProduct(sp.On);
+  Matrix3d N[3];
+  for (int i = 0; i < 3; ++i) N[i] = sp.N.block<3, 3>(0, 6 + 3 * i);
+  for (int Q = 0; Q < 5; ++Q) V[Q] = B(Q, bN).transpose();
+  const Matrix3d hSnn = 0.5 * B(bN, bN);
+  for (int i = 0; i < 3; ++i) V[2 + i].noalias() += hSnn.lazyProduct(N[i]);
+  for (int j = 0; j < 3; ++j) {
+    for (int P = 0; P < 2; ++P) B(P, 2 + j).noalias() += V[P].transpose().lazyProduct(N[j]);
+    for (int i = 0; i <= j; ++i) {
+      B(2 + i, 2 + j).noalias() += N[i].transpose().lazyProduct(V[2 + j]);
+      B(2 + i, 2 + j).noalias() += V[2 + i].transpose().lazyProduct(N[j]);
+    }
+  }
 }
 
 // K = M^T (J~^T H_L J~ + Ks) M + blockdiag_i sum_k wbar_ik . d2(R_i E_k)/dpsi_i^2, with
 // wbar the total adjoints of the triad vectors (the director's includes the frame's nbar).
+// M: x0 -> -(a + b), x1 -> a, x2 -> b, psi_i -> theta_i = T_i psi_i; K is written by its 21
+// upper 3 x 3 blocks in node order (x0, psi0, x1, psi1, x2, psi2) and their mirrors.
 void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K) {
   Vec18 gL;
   Mat18 HL;
@@ -476,27 +550,50 @@ void force_tangent(const LocalTriangle& el, const State& s, Vec18& fe, Mat18& K)
   ad.force(s, fe.data());
   const Spin sp(s);
   Mat21 S = Mat21::Zero();
+  add_frame_terms(s, ad, S);
+  symmetrize_upper(S);
   add_local_hessian(s, HL, S);
-  const Mat15 Kv = frame_second_variation(s, ad, sp, S);
-  // K M (15 x 18): columns x0 -> -(a + b), x1 -> a, x2 -> b, psi_i -> theta_i T_i.
-  Matrix3d T[3];
-  for (int i = 0; i < 3; ++i) T[i] = s.nd[i].T();
-  Eigen::Matrix<double, 15, 18> KM;
-  KM.middleCols<3>(0) = -(Kv.middleCols<3>(0) + Kv.middleCols<3>(3));
-  KM.middleCols<3>(6) = Kv.middleCols<3>(0);
-  KM.middleCols<3>(12) = Kv.middleCols<3>(3);
-  for (int i = 0; i < 3; ++i) KM.middleCols<3>(6 * i + 3).noalias() = Kv.middleCols<3>(6 + 3 * i).lazyProduct(T[i]);
-  K.middleRows<3>(0) = -(KM.middleRows<3>(0) + KM.middleRows<3>(3));
-  K.middleRows<3>(6) = KM.middleRows<3>(0);
-  K.middleRows<3>(12) = KM.middleRows<3>(3);
-  for (int i = 0; i < 3; ++i)
-    K.middleRows<3>(6 * i + 3).noalias() = T[i].transpose().lazyProduct(KM.middleRows<3>(6 + 3 * i));
+  eliminate(sp, S);
+  auto Kv = [&](int P, int Q) { return S.block<3, 3>(3 * P, 3 * Q); };  // P <= Q
+  auto put = [&](int r, int c, const Matrix3d& X) __attribute__((always_inline)) {  // r < c
+    K.block<3, 3>(3 * r, 3 * c) = X;
+    K.block<3, 3>(3 * c, 3 * r) = X.transpose();
+  };
+  auto put_diag = [&](int r, const Matrix3d& X) __attribute__((always_inline)) {
+    K.block<3, 3>(3 * r, 3 * r) = 0.5 * (X + X.transpose());
+  };
+  enum { X0 = 0, P0 = 1, X1 = 2, X2 = 4 };
+  const Matrix3d Kaa = Kv(0, 0), Kab = Kv(0, 1), Kbb = Kv(1, 1);
+  const Matrix3d Kaab = Kaa + Kab.transpose(), Kabb = Kab + Kbb;  // -K(x0, x1), -K(x0, x2)
+  put_diag(X0, Kaab + Kabb);
+  put(X0, X1, -Kaab);
+  put(X0, X2, -Kabb);
+  put_diag(X1, Kaa);
+  put(X1, X2, Kab);
+  put_diag(X2, Kbb);
+  Matrix3d T[3], TT[3];
   for (int i = 0; i < 3; ++i) {
-    const Vector3d w[3] = {ad.rb[i][0], ad.rb[i][1], ad.rb[i][2] + ad.nbar};
-    K.block<3, 3>(6 * i + 3, 6 * i + 3) += s.nd[i].second(w);
+    T[i] = s.nd[i].T();
+    TT[i] = T[i].transpose();
   }
-  for (int j = 0; j < 18; ++j)
-    for (int i = 0; i < j; ++i) K(i, j) = K(j, i) = 0.5 * (K(i, j) + K(j, i));
+  for (int j = 0; j < 3; ++j) {
+    const int Pj = P0 + 2 * j;
+    const Matrix3d Ya = Kv(0, 2 + j).lazyProduct(T[j]), Yb = Kv(1, 2 + j).lazyProduct(T[j]);
+    // x_k with k <= j precede psi_j in node order; x_k with k > j follow it.
+    const Matrix3d Y0 = -(Ya + Yb);
+    put(X0, Pj, Y0);
+    if (j >= 1) put(X1, Pj, Ya); else put(Pj, X1, Ya.transpose());
+    if (j >= 2) put(X2, Pj, Yb); else put(Pj, X2, Yb.transpose());
+    for (int i = 0; i <= j; ++i) {
+      const Matrix3d Z = TT[i].lazyProduct(Matrix3d(Kv(2 + i, 2 + j).lazyProduct(T[j])));
+      if (i < j) {
+        put(P0 + 2 * i, Pj, Z);
+      } else {
+        const Vector3d w[3] = {ad.rb[j][0], ad.rb[j][1], ad.rb[j][2] + ad.nbar};
+        put_diag(Pj, Z + s.nd[j].second(w));
+      }
+    }
+  }
 }
 
 }  // namespace
