@@ -41,7 +41,8 @@ DefineConstant[
   s_wall = {0.03, Name "Parameters/s_wall"},
   s_le = {0.008, Name "Parameters/s_le"},
   s_te = {0.008, Name "Parameters/s_te"},
-  g = {0.3, Name "Parameters/g"}
+  g = {0.3, Name "Parameters/g"},
+  round_tip = {0, Choices {0, 1}, Name "Parameters/round_tip"}
 ];
 
 c_r = 0.8059;
@@ -110,6 +111,18 @@ root = loop_;
 x0_ = x_le_t; y0_ = b; c_ = c_t; Call Section;
 tip = loop_;
 wing = newv; Ruled ThruSections(wing) = {root, tip};
+If (round_tip)
+  // The test article's tip: a half body of revolution of the tip section about its chord line
+  // (it reaches 0.022 m = the tip's half thickness beyond b, as in the STEP file). The upper
+  // half of the flat tip face, revolved by pi about the chord, ends on its lower half (the
+  // section is symmetric), so the cap fuses with the loft along the tip section exactly.
+  tipf = newreg; Plane Surface(tipf) = {tip};
+  upbox = newv; Box(upbox) = {x_le_t - 0.1, b - 0.01, 0, c_t + 0.2, 0.02, 0.1};
+  uphalf() = BooleanIntersection{ Surface{tipf}; Delete; }{ Volume{upbox}; Delete; };
+  cap() = Extrude{ {1, 0, 0}, {x_le_t, b, 0}, -Pi }{ Surface{uphalf(0)}; };
+  fused() = BooleanUnion{ Volume{wing}; Delete; }{ Volume{cap(1)}; Delete; };
+  wing = fused(0);
+EndIf
 
 ball = newv; Sphere(ball) = {x_c, 0, 0, R};
 half = newv; Box(half) = {x_c - R - 1, 0, -R - 1, 2 * R + 2, R + 1, 2 * R + 2};
@@ -119,7 +132,7 @@ fluid() = BooleanDifference{ Volume{dom(0)}; Delete; }{ Volume{wing}; Delete; };
 eps = 1e-6;
 sym() = Surface In BoundingBox{x_c - R - 1, -eps, -R - 1, x_c + R + 1, eps, R + 1};
 // (OCC bounding boxes of spline faces are loose by ~1 % of the chord: a 0.02 m margin)
-wall() = Surface In BoundingBox{-0.02, -0.02, -0.1, x_le_t + x_te * c_t + 0.02, b + 0.02, 0.1};
+wall() = Surface In BoundingBox{-0.02, -0.02, -0.1, x_le_t + x_te * c_t + 0.02, b + 0.045, 0.1};
 all() = Boundary{ Volume{fluid(0)}; };
 far() = all();
 far() -= sym();

@@ -10,9 +10,11 @@
 // Optional implicit residual smoothing (`irs_epsilon` > 0, `irs_sweeps` Jacobi sweeps;
 // residual_smoothing.hpp) smooths the per-iteration change of W, dt_i g_i / V_i, and steps
 // V_i times the smoothed change: same steady state, a larger stable CFL number.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
@@ -20,6 +22,7 @@
 #include "core/plot.hpp"
 #include "euler/euler_analyses.hpp"
 #include "euler/euler_output.hpp"
+#include "euler/gas.hpp"
 #include "euler/residual_smoothing.hpp"
 
 namespace dela::euler {
@@ -64,6 +67,39 @@ class LocalTimeStepping final : public Model {
   std::vector<double> dt_, irs_work_;
 };
 
+// The `count` dofs of largest |g_rho / V| (the stall's location): residual_nodes.csv.
+std::string worst_nodes_csv(EulerModel& m, std::span<const double> y, std::vector<double>& f, long count) {
+  f.resize(y.size());
+  m.rhs(0.0, y, f);
+  const auto b = m.fluid_block();
+  const auto V = m.volume_block().view(y);
+  std::vector<std::pair<double, long>> r;
+  for (std::size_t i = 0; i < b.count; ++i) r.push_back({std::abs(f[b.index(i, 0)] / V[i]), long(i)});
+  const std::size_t k = std::min<std::size_t>(std::size_t(count), r.size());
+  std::partial_sort(r.begin(), r.begin() + long(k), r.end(), std::greater<>());
+  std::vector<int> node(b.count, -1);
+  for (std::size_t n = 0; n < m.mesh().num_nodes(); ++n) node[std::size_t(m.mesh().dof[n])] = int(n);
+  std::vector<double> W;
+  m.recover(0.0, y, W);
+  const int d = m.dim(), nv = d + 2;
+  std::string s = "# the dofs of largest density residual |g_rho / V| (euler.steady worst_nodes)\nresidual,boundary";
+  for (int r2 = 0; r2 < d; ++r2) s += std::string(",") + char('x' + r2);
+  s += ",rho,p\n";
+  char buf[64];
+  for (std::size_t j = 0; j < k; ++j) {
+    const long i = r[j].second;
+    std::snprintf(buf, sizeof buf, "%.6e,%d", r[j].first, m.graph().bdof_index[std::size_t(i)] >= 0 ? 1 : 0);
+    s += buf;
+    for (int r2 = 0; r2 < d; ++r2) {
+      std::snprintf(buf, sizeof buf, ",%.6f", m.mesh().x[std::size_t(node[std::size_t(i)] * d + r2)]);
+      s += buf;
+    }
+    std::snprintf(buf, sizeof buf, ",%.6f,%.6f\n", W[std::size_t(i * nv)], pressure(d, m.setup().gamma, &W[std::size_t(i * nv)]));
+    s += buf;
+  }
+  return s;
+}
+
 double density_residual(EulerModel& m, std::span<const double> y, std::vector<double>& f) {
   f.resize(y.size());
   m.rhs(0.0, y, f);
@@ -86,6 +122,7 @@ struct SteadyOptions {
   long force_window = 200, check_every = 10;
   double irs_epsilon = 0.0;
   int irs_sweeps = 2;
+  long worst_nodes = 0;
 
   template <class B>
   static void bind(B& b) {
@@ -99,7 +136,10 @@ struct SteadyOptions {
         .integer("check_every", &O::check_every, "iterations between residual evaluations", Range::at_least(1))
         .real("irs_epsilon", &O::irs_epsilon, "implicit residual smoothing coefficient eps of (1 - eps grad^2) R' = R (0: off)",
               Range::non_negative())
-        .integer("irs_sweeps", &O::irs_sweeps, "Jacobi sweeps of the implicit residual smoothing", Range::closed(1, 100));
+        .integer("irs_sweeps", &O::irs_sweeps, "Jacobi sweeps of the implicit residual smoothing", Range::closed(1, 100))
+        .integer("worst_nodes", &O::worst_nodes,
+                 "write residual_nodes.csv with this many dofs of largest density residual (0: none)",
+                 Range::non_negative());
   }
 };
 
@@ -220,6 +260,8 @@ void run_euler_steady(AnalysisContext& ctx) {
   s["converged"] = converged ? 1.0 : 0.0;
   e.summarize(0.0, y, s);
   write_cp_cuts(e, 0.0, y, ctx.cfg, ctx.out, s);
+  if (o.worst_nodes > 0 && ctx.out.enabled() && !ctx.result.failed)
+    ctx.out.write("residual_nodes.csv", worst_nodes_csv(e, y, f, o.worst_nodes));
   write_steady_outputs(ctx, e, y, hist, stop_signal ? "interrupted" : reason);
   if (stop_signal) throw Interrupted(stop_signal, ctx.result.t_reached);
   if (ctx.result.failed) throw SolverError(ctx.result.failure, ctx.result.t_reached);

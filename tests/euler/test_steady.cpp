@@ -6,6 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
 
 #include "tools.hpp"
 #include "core/case_runner.hpp"
@@ -65,6 +70,44 @@ TEST(EulerSteady, BumpEntropyErrorIsSecondOrder) {
   std::printf("order over h = %g .. %g: %.3f\n", rows[0].value, rows[2].value, overall);
   EXPECT_GT(overall, 1.8);
   EXPECT_LT(overall, 2.3);
+}
+
+// `worst_nodes = N` writes residual_nodes.csv: the N dofs of largest |g_rho / V| of the final
+// state, largest first, with their position (inside the bump channel, x in [-1.5, 1.5] of the
+// .geo, y >= 0), boundary flag and a physical density and pressure. It is how the ONERA M6
+// stall was located (validation/euler_onera_m6/README.md).
+TEST(EulerSteady, WorstNodesTableListsTheLargestResidualsFirst) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dela_worst_nodes_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  RunOptions ro;
+  ro.output_dir = dir, ro.progress = false;
+  const CaseResult r = run_case(kInput / "euler_bump.cfg",
+                                {"euler.threads=1", "euler_mesh.h=0.1", "integrator.cfl=4", "euler_steady.worst_nodes=5",
+                                 "euler_steady.residual_drop=1e-4"},
+                                ro);
+  ASSERT_FALSE(r.failed) << r.failure;
+  std::ifstream in(dir / "residual_nodes.csv");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);  // comment
+  std::getline(in, line);
+  EXPECT_EQ(line, "residual,boundary,x,y,rho,p");
+  std::vector<double> res;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 6u) << line;
+    res.push_back(v[0]);
+    EXPECT_TRUE(v[1] == 0.0 || v[1] == 1.0);
+    EXPECT_GE(v[3], -1e-12);
+    EXPECT_GT(v[4], 0.0);
+    EXPECT_GT(v[5], 0.0);
+  }
+  ASSERT_EQ(res.size(), 5u);
+  EXPECT_GT(res[0], 0.0);
+  for (std::size_t i = 1; i < res.size(); ++i) EXPECT_LE(res[i], res[i - 1]);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
