@@ -25,7 +25,9 @@
 // The wing is a ruled loft (OCC ThruSections) of the root and tip sections. The tip is cut flat
 // at y = b: the test article's tip is a half body of revolution of the tip section (0.022 m
 // beyond b in the STEP file), which changes the flow only in the last percent of the span
-// (see validation/euler_onera_m6/README.md for the eta = 0.99 station).
+// (see validation/euler_onera_m6/README.md for the eta = 0.99 station). With round_tip = 1
+// the tip is that half body of revolution (below); its sharp edges were where the flat tip's
+// steady residual stalled (README, session 7).
 //
 // Far field: a half-sphere of radius R (default 10 m = 12.4 c_r = 8.4 b) about the mid root
 // chord. Sizes, all proportional to the study parameter h: wall h*s_wall, within the leading- and

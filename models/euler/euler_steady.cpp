@@ -262,7 +262,7 @@ void run_euler_steady(AnalysisContext& ctx) {
   write_cp_cuts(e, 0.0, y, ctx.cfg, ctx.out, s);
   if (o.worst_nodes > 0 && ctx.out.enabled() && !ctx.result.failed)
     ctx.out.write("residual_nodes.csv", worst_nodes_csv(e, y, f, o.worst_nodes));
-  write_steady_outputs(ctx, e, y, hist, stop_signal ? "interrupted" : reason);
+  write_steady_outputs(ctx, e, y, hist, stop_signal ? "interrupted" : ctx.result.failed ? "failed" : reason);
   if (stop_signal) throw Interrupted(stop_signal, ctx.result.t_reached);
   if (ctx.result.failed) throw SolverError(ctx.result.failure, ctx.result.t_reached);
   if (!converged)
