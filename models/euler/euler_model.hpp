@@ -137,6 +137,9 @@ class EulerModel : public Model {
   const std::vector<double>& last_recovered() const { return w_.W; }
   // Wall forces at (t, y).
   Forces forces(double t, std::span<const double> y) const;
+  // Keep the pressure switch nu of the last dissipation evaluation (euler.steady's test of a
+  // limit cycle of the switch); false (the default) recomputes it in every evaluation.
+  void freeze_pressure_switch(bool on) { switch_frozen_ = on; }
 
   // Accumulated wall time per phase [s] and the number of rhs evaluations.
   const std::array<double, num_phases>& phase_seconds() const { return phase_s_; }
@@ -184,6 +187,7 @@ class EulerModel : public Model {
   mutable Work w_;
   std::vector<double> frozen_;    // dissipation D_i of the last refresh
   bool frozen_valid_ = false;
+  bool switch_frozen_ = false;
   std::array<double, num_phases> phase_s_{};
   long rhs_count_ = 0;
 };

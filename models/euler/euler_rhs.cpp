@@ -165,7 +165,7 @@ void EulerModel::rhs_impl(double t, std::span<const double> y, std::span<double>
   const bool dissipate = setup_.kappa2 > 0 || setup_.kappa4 > 0;
   if (dissipate && (mode != FreezeMode::reuse || !frozen_valid_)) {
     // euler/dissipation.hpp: the edge form, or the symmetric (energy-stable) form.
-    pressure_switch(graph_, w.p, w.nu);
+    if (!switch_frozen_ || w.nu.size() != std::size_t(nd)) pressure_switch(graph_, w.p, w.nu);
     edge_spectral_radius<D>(w.q, w.c, *eg, w.lam);
     const bool sym = setup_.symmetric_dissipation;
     dissipation_coefficients(graph_, sym, w.nu, w.lam, setup_.kappa2, setup_.kappa4, w.c2, w.c4, w.s4);

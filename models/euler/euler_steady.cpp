@@ -34,6 +34,9 @@ class LocalTimeStepping final : public Model {
  public:
   LocalTimeStepping(EulerModel& m, double irs_eps, int irs_sweeps)
       : m_(m), irs_eps_(irs_eps), irs_sweeps_(irs_sweeps) {}
+  // Strong symmetry: the rate of the momentum normal to the symmetry plane is removed at its
+  // dofs (unit normals per dof, zero elsewhere), so a tangent state stays tangent.
+  void set_projection(std::vector<double> nhat) { nhat_ = std::move(nhat); }
   const StateLayout& layout() const override { return m_.layout(); }
   void initial_state(std::span<double> y0) const override { m_.initial_state(y0); }
   void rhs(double t, std::span<const double> y, std::span<double> f) override {
@@ -47,6 +50,7 @@ class LocalTimeStepping final : public Model {
     const std::size_t nv = b.components;
     for (std::size_t i = 0; i < b.count; ++i)
       for (std::size_t k = 0; k < nv; ++k) f[b.index(i, k)] *= dt_[i];
+    if (!nhat_.empty()) project_normal_momentum(f);
     if (irs_eps_ > 0) {
       // Smooth the change of W (dt_i g_i / V_i), not of the mass-weighted unknowns: nodes of
       // different volume (boundaries, graded meshes) must not exchange increments of V W.
@@ -59,13 +63,56 @@ class LocalTimeStepping final : public Model {
     }
   }
   double stable_step(double, std::span<const double>) const override { return 1.0; }
+  void project_normal_momentum(std::span<double> f) const {
+    const auto b = m_.fluid_block();
+    const std::size_t d = b.components - 2;
+    for (std::size_t i = 0; i < b.count; ++i) {
+      const double* n = &nhat_[i * d];
+      double fn = 0.0;
+      for (std::size_t r = 0; r < d; ++r) fn += f[b.index(i, 1 + r)] * n[r];
+      for (std::size_t r = 0; r < d; ++r) f[b.index(i, 1 + r)] -= fn * n[r];
+    }
+  }
 
  private:
   EulerModel& m_;
   double irs_eps_;
   int irs_sweeps_;
-  std::vector<double> dt_, irs_work_;
+  std::vector<double> dt_, irs_work_, nhat_;
 };
+
+// Unit normal per dof of the faces whose condition is `symmetry` (zero elsewhere); the face
+// normals are summed with one sign (largest component positive), as for a plane.
+std::vector<double> symmetry_normals(const EulerModel& m) {
+  const auto& mesh = m.mesh();
+  const int d = m.dim();
+  std::vector<double> n(std::size_t(m.graph().num_dofs * d), 0.0);
+  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
+    const auto it = m.setup().boundary.find(mesh.groups[std::size_t(mesh.face_group[f])]);
+    if (it == m.setup().boundary.end() || it->second != "symmetry") continue;
+    const int* fn = mesh.face(f);
+    double a[3] = {0, 0, 0}, b[3] = {0, 0, 0}, nf[3] = {0, 0, 0};
+    for (int r = 0; r < d; ++r) a[r] = mesh.x[std::size_t(fn[1] * d + r)] - mesh.x[std::size_t(fn[0] * d + r)];
+    if (d == 3)
+      for (int r = 0; r < 3; ++r) b[r] = mesh.x[std::size_t(fn[2] * 3 + r)] - mesh.x[std::size_t(fn[0] * 3 + r)];
+    if (d == 2)
+      nf[0] = a[1], nf[1] = -a[0];
+    else
+      nf[0] = a[1] * b[2] - a[2] * b[1], nf[1] = a[2] * b[0] - a[0] * b[2], nf[2] = a[0] * b[1] - a[1] * b[0];
+    int big = 0;
+    for (int r = 1; r < d; ++r)
+      if (std::abs(nf[r]) > std::abs(nf[big])) big = r;
+    const double sg = nf[big] < 0 ? -1.0 : 1.0;
+    for (int k = 0; k < d; ++k)
+      for (int r = 0; r < d; ++r) n[std::size_t(mesh.dof[std::size_t(fn[k])] * d + r)] += sg * nf[r];
+  }
+  for (std::size_t i = 0; i < std::size_t(m.graph().num_dofs); ++i) {
+    double s = 0.0;
+    for (int r = 0; r < d; ++r) s += n[i * std::size_t(d) + std::size_t(r)] * n[i * std::size_t(d) + std::size_t(r)];
+    for (int r = 0; r < d && s > 0; ++r) n[i * std::size_t(d) + std::size_t(r)] /= std::sqrt(s);
+  }
+  return n;
+}
 
 // The `count` dofs of largest |g_rho / V| (the stall's location): residual_nodes.csv.
 std::string worst_nodes_csv(EulerModel& m, std::span<const double> y, std::vector<double>& f, long count) {
@@ -122,7 +169,8 @@ struct SteadyOptions {
   long force_window = 200, check_every = 10;
   double irs_epsilon = 0.0;
   int irs_sweeps = 2;
-  long worst_nodes = 0;
+  long worst_nodes = 0, freeze_switch_after = 0;
+  bool strong_symmetry = false;
 
   template <class B>
   static void bind(B& b) {
@@ -137,6 +185,11 @@ struct SteadyOptions {
         .real("irs_epsilon", &O::irs_epsilon, "implicit residual smoothing coefficient eps of (1 - eps grad^2) R' = R (0: off)",
               Range::non_negative())
         .integer("irs_sweeps", &O::irs_sweeps, "Jacobi sweeps of the implicit residual smoothing", Range::closed(1, 100))
+        .integer("freeze_switch_after", &O::freeze_switch_after,
+                 "keep the pressure switch fixed after this many iterations (0: never; a diagnostic)",
+                 Range::non_negative())
+        .flag("strong_symmetry", &O::strong_symmetry,
+              "remove the momentum rate normal to symmetry planes at their dofs (the state starts tangent)")
         .integer("worst_nodes", &O::worst_nodes,
                  "write residual_nodes.csv with this many dofs of largest density residual (0: none)",
                  Range::non_negative());
@@ -185,6 +238,10 @@ void run_euler_steady(AnalysisContext& ctx) {
 
   std::vector<double> y(e.size()), f;
   e.initial_state(y);
+  if (o.strong_symmetry) {
+    lts.set_projection(symmetry_normals(e));
+    lts.project_normal_momentum(e.fluid_block().view(std::span<double>(y)));
+  }
   auto integ = ctx.make_integrator();
   ctx.result.integrator = integ->describe();
   integ->init(lts, 0.0, y, cfl);
@@ -213,6 +270,7 @@ void run_euler_steady(AnalysisContext& ctx) {
   try {
     for (it = 1; it <= max_it; ++it) {
       throw_if_interrupted(double(it));  // SIGINT/SIGTERM: stop here, write what exists
+      if (o.freeze_switch_after > 0) e.freeze_pressure_switch(it > o.freeze_switch_after);
       integ->advance(double(it) * cfl, y);
       const Forces F = forces();
       fh.push_back({F.cl, F.cd, F.cm});
@@ -260,6 +318,7 @@ void run_euler_steady(AnalysisContext& ctx) {
   s["converged"] = converged ? 1.0 : 0.0;
   e.summarize(0.0, y, s);
   write_cp_cuts(e, 0.0, y, ctx.cfg, ctx.out, s);
+  e.freeze_pressure_switch(false);
   if (o.worst_nodes > 0 && ctx.out.enabled() && !ctx.result.failed)
     ctx.out.write("residual_nodes.csv", worst_nodes_csv(e, y, f, o.worst_nodes));
   write_steady_outputs(ctx, e, y, hist, stop_signal ? "interrupted" : ctx.result.failed ? "failed" : reason);

@@ -110,5 +110,36 @@ TEST(EulerSteady, WorstNodesTableListsTheLargestResidualsFirst) {
   std::filesystem::remove_all(dir);
 }
 
+// `strong_symmetry`: the freestream (alpha 10 deg) crosses the symmetry line y = 0 of a 2-D box;
+// the normal momentum is projected out of the initial state and out of every rate at the 13
+// symmetry dofs, so the converged state has rho v = 0 there exactly, where the weak condition
+// (the default) leaves rho v of the order of the discretization error; both converge.
+TEST(EulerSteady, StrongSymmetryKeepsTheNormalMomentumZero) {
+  const std::string text =
+      "[case]\nmodel = euler\nanalysis = euler.steady\n"
+      "[integrator]\nmethod = multistage\ntable = SEBER_BENDIKSEN_4STAGE\nfreeze_after_stage = 2\ndt = 0\ncfl = 2\n"
+      "[euler]\nthreads = 1\nmach = 0.5\nalpha_deg = 10\n"
+      "[euler_steady]\nresidual_drop = 1e-6\nmax_iterations = 5000\n"
+      "[euler_mesh]\nbox_n = 12, 6\nbox_lo = 0, 0\nbox_hi = 2, 1\n"
+      "[euler_boundary]\nxmin = farfield\nxmax = farfield\nymax = farfield\nymin = symmetry\n";
+  auto zero_rhov = [](const CaseResult& r) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < r.final_state.size() && i < 13 * 7 * 4; i += 4) n += r.final_state[i + 2] == 0.0;
+    return n;
+  };
+  RunOptions ro;
+  ro.progress = false;
+  const CaseResult weak = run_case_text(text, "weak symmetry", {}, ro);
+  ASSERT_FALSE(weak.failed) << weak.failure;
+  const CaseResult strong = run_case_text(text, "strong symmetry", {"euler_steady.strong_symmetry=true"}, ro);
+  ASSERT_FALSE(strong.failed) << strong.failure;
+  std::printf("weak: %g iterations, %d dofs with rho v = 0; strong: %g iterations, %d dofs\n",
+              weak.summary.at("iterations"), zero_rhov(weak), strong.summary.at("iterations"), zero_rhov(strong));
+  EXPECT_EQ(weak.summary.at("converged"), 1.0);
+  EXPECT_EQ(strong.summary.at("converged"), 1.0);
+  EXPECT_EQ(zero_rhov(weak), 0);
+  EXPECT_EQ(zero_rhov(strong), 13);
+}
+
 }  // namespace
 }  // namespace dela
