@@ -6,6 +6,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
 
 #include "tools.hpp"
 #include "core/case_runner.hpp"
@@ -65,6 +70,75 @@ TEST(EulerSteady, BumpEntropyErrorIsSecondOrder) {
   std::printf("order over h = %g .. %g: %.3f\n", rows[0].value, rows[2].value, overall);
   EXPECT_GT(overall, 1.8);
   EXPECT_LT(overall, 2.3);
+}
+
+// `worst_nodes = N` writes residual_nodes.csv: the N dofs of largest |g_rho / V| of the final
+// state, largest first, with their position (inside the bump channel, x in [-1.5, 1.5] of the
+// .geo, y >= 0), boundary flag and a physical density and pressure. It is how the ONERA M6
+// stall was located (validation/euler_onera_m6/README.md).
+TEST(EulerSteady, WorstNodesTableListsTheLargestResidualsFirst) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dela_worst_nodes_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  RunOptions ro;
+  ro.output_dir = dir, ro.progress = false;
+  const CaseResult r = run_case(kInput / "euler_bump.cfg",
+                                {"euler.threads=1", "euler_mesh.h=0.1", "integrator.cfl=4", "euler_steady.worst_nodes=5",
+                                 "euler_steady.residual_drop=1e-4"},
+                                ro);
+  ASSERT_FALSE(r.failed) << r.failure;
+  std::ifstream in(dir / "residual_nodes.csv");
+  ASSERT_TRUE(in.good());
+  std::string line;
+  std::getline(in, line);  // comment
+  std::getline(in, line);
+  EXPECT_EQ(line, "residual,boundary,x,y,rho,p");
+  std::vector<double> res;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::stod(c));
+    ASSERT_EQ(v.size(), 6u) << line;
+    res.push_back(v[0]);
+    EXPECT_TRUE(v[1] == 0.0 || v[1] == 1.0);
+    EXPECT_GE(v[3], -1e-12);
+    EXPECT_GT(v[4], 0.0);
+    EXPECT_GT(v[5], 0.0);
+  }
+  ASSERT_EQ(res.size(), 5u);
+  EXPECT_GT(res[0], 0.0);
+  for (std::size_t i = 1; i < res.size(); ++i) EXPECT_LE(res[i], res[i - 1]);
+  std::filesystem::remove_all(dir);
+}
+
+// `strong_symmetry`: the freestream (alpha 10 deg) crosses the symmetry line y = 0 of a 2-D box;
+// the normal momentum is projected out of the initial state and out of every rate at the 13
+// symmetry dofs, so the converged state has rho v = 0 there exactly, where the weak condition
+// (the default) leaves rho v of the order of the discretization error; both converge.
+TEST(EulerSteady, StrongSymmetryKeepsTheNormalMomentumZero) {
+  const std::string text =
+      "[case]\nmodel = euler\nanalysis = euler.steady\n"
+      "[integrator]\nmethod = multistage\ntable = SEBER_BENDIKSEN_4STAGE\nfreeze_after_stage = 2\ndt = 0\ncfl = 2\n"
+      "[euler]\nthreads = 1\nmach = 0.5\nalpha_deg = 10\n"
+      "[euler_steady]\nresidual_drop = 1e-6\nmax_iterations = 5000\n"
+      "[euler_mesh]\nbox_n = 12, 6\nbox_lo = 0, 0\nbox_hi = 2, 1\n"
+      "[euler_boundary]\nxmin = farfield\nxmax = farfield\nymax = farfield\nymin = symmetry\n";
+  auto zero_rhov = [](const CaseResult& r) {
+    int n = 0;
+    for (std::size_t i = 0; i + 3 < r.final_state.size() && i < 13 * 7 * 4; i += 4) n += r.final_state[i + 2] == 0.0;
+    return n;
+  };
+  RunOptions ro;
+  ro.progress = false;
+  const CaseResult weak = run_case_text(text, "weak symmetry", {}, ro);
+  ASSERT_FALSE(weak.failed) << weak.failure;
+  const CaseResult strong = run_case_text(text, "strong symmetry", {"euler_steady.strong_symmetry=true"}, ro);
+  ASSERT_FALSE(strong.failed) << strong.failure;
+  std::printf("weak: %g iterations, %d dofs with rho v = 0; strong: %g iterations, %d dofs\n",
+              weak.summary.at("iterations"), zero_rhov(weak), strong.summary.at("iterations"), zero_rhov(strong));
+  EXPECT_EQ(weak.summary.at("converged"), 1.0);
+  EXPECT_EQ(strong.summary.at("converged"), 1.0);
+  EXPECT_EQ(zero_rhov(weak), 0);
+  EXPECT_EQ(zero_rhov(strong), 13);
 }
 
 }  // namespace
