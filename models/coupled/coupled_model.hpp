@@ -63,6 +63,9 @@ struct CoupledSetup {
   fem::SpringMeshOptions spring;
 };
 
+// omega_max [rad/s] of the linear structure (power iteration on M^-1 K0; coupled_split.cpp).
+double highest_frequency(const plate::PlateStructure& s);
+
 class CoupledModel : public Model {
  public:
   // Throws std::invalid_argument (one line) for a bad surface map or fluid setup.
@@ -92,6 +95,7 @@ class CoupledModel : public Model {
   const plate::PlateDynamics& structure() const { return *dyn_; }
   const SurfaceMap& surface_map() const { return *map_; }
   const fem::SpringMesh& springs() const { return *springs_; }
+  const CoupledSetup& setup() const { return setup_; }
   BlockHandle fluid_range() const { return fluid_range_; }
   BlockHandle structure_range() const { return structure_range_; }
   BlockHandle mesh_block() const { return mesh_; }

@@ -80,8 +80,9 @@ void CoupledModel::jacobian(RhsPart part, double t, std::span<const double> y, C
   }
 }
 
-double CoupledModel::highest_structural_frequency() const {
-  const auto& s = *setup_.structure;
+double CoupledModel::highest_structural_frequency() const { return highest_frequency(*setup_.structure); }
+
+double highest_frequency(const plate::PlateStructure& s) {
   const plate::SpMat& K = s.linear_stiffness();
   const plate::SpMat& M = s.mass();
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> Mf;

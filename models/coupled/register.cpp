@@ -3,6 +3,10 @@
 
 #include "core/registry.hpp"
 #include "coupled/coupled_config.hpp"
+#ifdef DELA_MPI
+#include "coupled/distributed_config.hpp"
+#include "parallel/world.hpp"
+#endif
 
 namespace dela {
 
@@ -12,7 +16,13 @@ void register_module_coupled(Registry& r) {
                "spring-analogy moving mesh + plate FE structure (linear, corotational, von-karman-global) + "
                "work W_e, one ODE; exact wall condition, follower loads at 13 Gauss points",
                coupled::declare_coupled_options,
-               [](const Config& c) -> std::unique_ptr<Model> { return coupled::make_coupled_model(c); }});
+               [](const Config& c) -> std::unique_ptr<Model> {
+#ifdef DELA_MPI
+                 if (const auto* world = parallel::launched_world())
+                   return coupled::make_distributed_coupled_model(c, *world);
+#endif
+                 return coupled::make_coupled_model(c);
+               }});
 }
 
 }  // namespace dela

@@ -29,7 +29,7 @@ std::vector<std::string> distributed_run_problems(const Config& cfg, const Analy
                 "' is not distributed (allowed: transient, euler.transient, euler.steady); run it without mpirun");
   else if (model && !model->distribution())
     p.push_back(cfg.origin("case.model") + ": case.model: " + ranks + "model '" + cfg.text("case.model") +
-                "' is not distributed (distributed: euler); run it without mpirun");
+                "' is not distributed (distributed: euler, coupled); run it without mpirun");
   // The pieces of one checkpoint are written one after the other: an interruption between two
   // writes leaves pieces of different times, which no rank can see alone. (A piece that does
   // not load is reported by the runner's own check.)

@@ -1,0 +1,38 @@
+#include "coupled/distributed_config.hpp"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/errors.hpp"
+#include "coupled/coupled_config.hpp"
+#include "coupled/distributed_model.hpp"
+#include "parallel/collective.hpp"
+
+namespace dela::coupled {
+
+std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const parallel::Communicator& world) {
+  const std::string ranks = "mpirun with " + std::to_string(world.size()) + " ranks: ";
+  const auto o = read_options<CoupledOptions>(c);
+  if (o.start != "freestream")
+    c.fail("coupled.start", ranks + "start = " + o.start + " is not distributed (allowed on ranks: freestream)");
+  // The IMEX split and the implicit methods (the structure's Jacobian) are not distributed.
+  if (const std::string& m = c.text("integrator.method"); m != "erk" && m != "multistage")
+    c.fail("integrator.method",
+           ranks + "method " + m + " is not distributed for the coupled model (allowed on ranks: erk, multistage)");
+  // The setup as a serial run builds it (the serial model is built once per rank and dropped:
+  // coupled_config.hpp does not yet expose its setup on its own).
+  CoupledSetup cs;
+  parallel::all_or_none(world, [&] { cs = make_coupled_model(c)->setup(); });
+  const long nodes = cs.fluid.mesh.num_dofs;
+  if (world.size() > nodes)
+    throw InputError("command line", "mpirun -np",
+                     std::to_string(world.size()) + " ranks for a mesh of " + std::to_string(nodes) +
+                         " nodes; use at most as many ranks as nodes");
+  try {
+    return std::make_unique<DistributedCoupledModel>(std::move(cs), world);
+  } catch (const std::invalid_argument& e) {
+    c.fail("euler_mesh.file", e.what());
+  }
+}
+
+}  // namespace dela::coupled

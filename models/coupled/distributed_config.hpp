@@ -1,0 +1,17 @@
+// The coupled model of a case on the ranks of an MPI launch (issue 15): the same options as a
+// serial run (coupled_config.hpp), the model distributed by distributed_model.hpp.
+#pragma once
+
+#include <memory>
+
+#include "core/config.hpp"
+#include "core/model.hpp"
+#include "parallel/communicator.hpp"
+
+namespace dela::coupled {
+
+// Collective. Throws InputError on every rank alike (one line) for bad input and for what is
+// not distributed: coupled.start = steady, integrator.method = imex, more ranks than nodes.
+std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const parallel::Communicator& world);
+
+}  // namespace dela::coupled

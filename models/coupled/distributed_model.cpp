@@ -1,0 +1,309 @@
+// DistributedCoupledModel: the coupled rhs on MPI ranks, step by step (distributed_model.hpp).
+#include "coupled/distributed_model.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "euler/gas.hpp"
+#include "parallel/collective.hpp"
+#include "plate_fe/surface.hpp"
+
+namespace dela::coupled {
+
+namespace {
+
+using CMap = Eigen::Map<const Eigen::VectorXd>;
+
+}  // namespace
+
+DistributedCoupledModel::DistributedCoupledModel(CoupledSetup setup, const parallel::Communicator& comm)
+    : comm_(comm), setup_(std::move(setup)), comm_handle_(comm.comm()) {
+  if (!setup_.structure) throw std::invalid_argument("coupled: no structure");
+  if (setup_.dynamics.load)
+    throw std::invalid_argument("coupled: the structure's loads come from the fluid (no StructureLoad)");
+  const fem::SimplexMesh gm = setup_.fluid.mesh;  // global, for the set-up only
+  if (gm.dim != 3) throw std::invalid_argument("coupled: the fluid mesh must be 3-D");
+  if (std::size_t(gm.num_dofs) != gm.num_nodes())
+    throw std::invalid_argument("coupled on MPI ranks: a periodic fluid mesh is not distributed (one node per dof)");
+  setup_.fluid.motion = euler::MotionSpec{};
+  map_ = std::make_unique<SurfaceMap>(gm, *setup_.structure, setup_.map);
+  dyn_ = std::make_unique<plate::PlateDynamics>(setup_.structure, setup_.dynamics);
+  n_free_ = setup_.structure->num_free();
+
+  // Node classes as in the serial model: mapped wall 0, other boundary nodes 1, interior free.
+  std::vector<int> cls(gm.num_nodes(), -1), wall_index(gm.num_nodes(), -1);
+  for (std::size_t f = 0; f < gm.num_faces(); ++f)
+    for (int k = 0; k < 3; ++k) cls[std::size_t(gm.face(f)[k])] = 1;
+  for (std::size_t w = 0; w < map_->wall_nodes().size(); ++w) {
+    const int n = map_->wall_nodes()[w].node;
+    cls[std::size_t(n)] = 0, wall_index[std::size_t(n)] = int(w);
+  }
+
+  // Step 4's load nodes: the nodes of the fluid faces the Gauss points read, in first-use order.
+  std::map<int, int> load_of_node;
+  const std::size_t ne = setup_.structure->mesh().num_elements(), ng = map_->gauss_per_element();
+  gauss_load_node_.assign(ne * ng * 2 * 3, -1);
+  std::vector<int> load_nodes;
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::size_t g = 0; g < ng; ++g)
+      for (int side = 0; side < 2; ++side) {
+        const GaussFaceMap& gf = map_->gauss(e, g, side);
+        if (gf.face < 0) continue;
+        for (int k = 0; k < 3; ++k) {
+          const int n = gm.face(std::size_t(gf.face))[k];
+          auto [it, fresh] = load_of_node.emplace(n, int(load_nodes.size()));
+          if (fresh) load_nodes.push_back(n);
+          gauss_load_node_[((e * ng + g) * 2 + std::size_t(side)) * 3 + std::size_t(k)] = it->second;
+        }
+      }
+
+  fluid_ = std::make_unique<euler::DistributedEulerModel>(setup_.fluid, comm);
+  setup_.fluid.mesh = fem::SimplexMesh{};
+  motion_ = &fluid_->local().use_external_motion();
+  const auto& part = fluid_->part();
+  const fem::SimplexMesh& lm = part.local;
+  const int n_owned = part.plan.n_owned;
+
+  // The spring mesh: local nodes and every global prescribed node, ascending global id.
+  std::vector<int> nodes(part.node_global.begin(), part.node_global.end());
+  for (std::size_t n = 0; n < gm.num_nodes(); ++n)
+    if (cls[n] >= 0) nodes.push_back(int(n));
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+  std::vector<int> spring_of_global(gm.num_nodes(), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i) spring_of_global[std::size_t(nodes[i])] = int(i);
+  spring_mesh_.dim = 3;
+  std::vector<int> scls(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const auto g = std::size_t(nodes[i]);
+    for (std::size_t k = 0; k < 3; ++k) spring_mesh_.x.push_back(gm.x[3 * g + k]);
+    scls[i] = cls[g];
+  }
+  for (int ln : lm.cells) spring_mesh_.cells.push_back(spring_of_global[std::size_t(part.node_global[std::size_t(ln)])]);
+  spring_mesh_.dof.resize(nodes.size());
+  for (std::size_t i = 0; i < nodes.size(); ++i) spring_mesh_.dof[i] = int(i);
+  spring_mesh_.num_dofs = int(nodes.size());
+  springs_ = std::make_unique<fem::SpringMesh>(spring_mesh_, scls, setup_.spring);
+  fluid_of_spring_.assign(nodes.size(), -1);
+  spring_of_fluid_.resize(lm.num_nodes());
+  for (std::size_t l = 0; l < lm.num_nodes(); ++l) {
+    const int s = spring_of_global[std::size_t(part.node_global[l])];
+    spring_of_fluid_[l] = s, fluid_of_spring_[std::size_t(s)] = int(l);
+  }
+  for (int s : springs_->prescribed_nodes()) wall_of_prescribed_.push_back(wall_index[std::size_t(nodes[std::size_t(s)])]);
+  for (std::size_t l = 0; l < lm.num_nodes(); ++l)
+    if (lm.dof[l] < n_owned && cls[std::size_t(part.node_global[l])] < 0) {
+      mesh_spring_.push_back(spring_of_fluid_[l]);
+      mesh_global_.push_back(part.node_global[l]);
+    }
+  load_node_dof_.assign(load_nodes.size(), -1);
+  for (std::size_t j = 0; j < load_nodes.size(); ++j) {
+    const int s = spring_of_global[std::size_t(load_nodes[j])];
+    const int l = s < 0 ? -1 : fluid_of_spring_[std::size_t(s)];
+    if (l >= 0 && lm.dof[std::size_t(l)] < n_owned) load_node_dof_[j] = lm.dof[std::size_t(l)];
+  }
+
+  // Layout: the fluid's blocks first (the distributed Euler model works on y's head as is).
+  for (const auto& b : fluid_->layout().blocks()) {
+    if (b.components.empty())
+      layout_.add(b.name, b.size);
+    else
+      layout_.add(b.name, b.count, b.components);
+  }
+  const bool root = comm.rank() == 0;
+  const std::size_t s0 = layout_.size();
+  for (const auto& b : dyn_->structure_layout().blocks())
+    layout_.add("structure." + b.name, root ? b.size : 0);
+  structure_range_ = {s0, layout_.size() - s0, layout_.size() - s0, 1};
+  mesh_ = layout_.add("mesh", mesh_spring_.size(), {"x", "y", "z"});
+  layout_.add("work", root ? 1 : 0);
+  work_ = layout_.handle("work");
+  F_.setZero(Eigen::Index(n_free_));
+  if (setup_.dynamics.probe_node >= 0) probe_dof_ = setup_.structure->free_index(setup_.dynamics.probe_node, 2);
+  omega_max_ = highest_frequency(*setup_.structure);
+}
+
+std::optional<StateDistribution> DistributedCoupledModel::distribution() const {
+  auto d = fluid_->distribution();
+  d->global_size = comm_.sum(long(layout_.size()));
+  d->partition += ", " + std::to_string(mesh_.count) + " free mesh nodes, structure on rank 0";
+  return d;
+}
+
+void DistributedCoupledModel::exchange_nodes(std::vector<double>& a) const {
+  const auto& part = fluid_->part();
+  const std::size_t nl = std::size_t(part.plan.n_local());
+  halo_.resize(3 * nl);
+  for (std::size_t l = 0; l < part.local.num_nodes(); ++l)
+    if (part.local.dof[l] < part.plan.n_owned)
+      for (std::size_t k = 0; k < 3; ++k)
+        halo_[3 * std::size_t(part.local.dof[l]) + k] = a[3 * std::size_t(spring_of_fluid_[l]) + k];
+  comm_.exchange(part.plan, halo_, 3);
+  for (std::size_t l = 0; l < part.local.num_nodes(); ++l)
+    if (part.local.dof[l] >= part.plan.n_owned)
+      for (std::size_t k = 0; k < 3; ++k)
+        a[3 * std::size_t(spring_of_fluid_[l]) + k] = halo_[3 * std::size_t(part.local.dof[l]) + k];
+}
+
+void DistributedCoupledModel::mesh_state(std::span<const double> y, bool broadcast) const {
+  // 0. (q, v) on every rank; the free positions, ghosts exchanged.
+  ys_.resize(2 * n_free_);
+  if (broadcast) {
+    if (comm_.rank() == 0) {
+      const auto s = structure_range_.view(y);
+      std::copy(s.begin(), s.begin() + long(2 * n_free_), ys_.begin());
+    }
+    MPI_Bcast(ys_.data(), int(ys_.size()), MPI_DOUBLE, 0, comm_.comm());
+  }
+  xs_ = spring_mesh_.x;
+  const auto xf = mesh_.view(y);
+  for (std::size_t f = 0; f < mesh_spring_.size(); ++f)
+    for (std::size_t k = 0; k < 3; ++k) xs_[3 * std::size_t(mesh_spring_[f]) + k] = xf[3 * f + k];
+  exchange_nodes(xs_);
+  // 1. every wall node from the structure (replicated).
+  const CMap q(ys_.data(), Eigen::Index(n_free_)), qd(ys_.data() + n_free_, Eigen::Index(n_free_));
+  const auto& pres = springs_->prescribed_nodes();
+  vp_.assign(3 * pres.size(), 0.0);
+  for (std::size_t p = 0; p < pres.size(); ++p) {
+    const int w = wall_of_prescribed_[p];
+    if (w < 0) continue;
+    const WallNodeMap& wm = map_->wall_nodes()[std::size_t(w)];
+    const plate::SurfacePoint sp = plate::surface_point(*setup_.structure, std::size_t(wm.element), wm.A, wm.z, q, qd);
+    for (std::size_t k = 0; k < 3; ++k) {
+      xs_[3 * std::size_t(pres[p]) + k] = sp.x(Eigen::Index(k));
+      vp_[3 * p + k] = sp.v(Eigen::Index(k));
+    }
+  }
+  // 2. the sweeps, one exchange per two (two ghost rings) and after the last.
+  springs_->guess(vp_, vs_);
+  const int sweeps = setup_.spring.sweeps;
+  for (int s = 1; s <= sweeps; ++s) {
+    springs_->sweep(xs_, vs_);
+    if (s % 2 == 0 || s == sweeps) exchange_nodes(vs_);
+  }
+  const std::size_t nl = fluid_->part().local.num_nodes();
+  x_.resize(3 * nl), v_.resize(3 * nl);
+  for (std::size_t l = 0; l < nl; ++l)
+    for (std::size_t k = 0; k < 3; ++k) {
+      x_[3 * l + k] = xs_[3 * std::size_t(spring_of_fluid_[l]) + k];
+      v_[3 * l + k] = vs_[3 * std::size_t(spring_of_fluid_[l]) + k];
+    }
+  motion_->set(&x_, &v_);
+}
+
+void DistributedCoupledModel::loads_on_rank0() const {
+  const std::vector<double>& W = fluid_->local().last_recovered();
+  const euler::Gas<3> gas{setup_.fluid.gamma};
+  pw_.assign(load_node_dof_.size(), 0.0);
+  for (std::size_t j = 0; j < load_node_dof_.size(); ++j)
+    if (load_node_dof_[j] >= 0) pw_[j] = gas.pressure(&W[5 * std::size_t(load_node_dof_[j])]);
+  pw_sum_.resize(pw_.size());
+  MPI_Reduce(pw_.data(), pw_sum_.data(), int(pw_.size()), MPI_DOUBLE, MPI_SUM, 0, comm_.comm());
+  if (comm_.rank() != 0) return;
+  // The serial loads_from_pressure with the load-node vector in place of the node pressures.
+  const auto& s = *setup_.structure;
+  const CMap q(ys_.data(), Eigen::Index(n_free_));
+  F_.setZero(Eigen::Index(n_free_));
+  const std::size_t ng = map_->gauss_per_element();
+  std::vector<double> dp(ng);
+  for (std::size_t e = 0; e < s.mesh().num_elements(); ++e) {
+    for (std::size_t g = 0; g < ng; ++g) {
+      double ps[2];
+      for (int side = 0; side < 2; ++side) {
+        const GaussFaceMap& gm = map_->gauss(e, g, side);
+        if (gm.face < 0) {
+          ps[side] = setup_.side_pressure[std::size_t(side)];
+          continue;
+        }
+        const int* j = &gauss_load_node_[((e * ng + g) * 2 + std::size_t(side)) * 3];
+        ps[side] = gm.B[0] * pw_sum_[std::size_t(j[0])] + gm.B[1] * pw_sum_[std::size_t(j[1])] +
+                   gm.B[2] * pw_sum_[std::size_t(j[2])];
+      }
+      dp[g] = ps[1] - ps[0];  // lower - upper, along the current normal
+    }
+    plate::add_pressure_loads(s, e, q, dp, F_);
+  }
+}
+
+void DistributedCoupledModel::rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) {
+  mesh_state(y, true);  // steps 0-2
+  auto md = mesh_.view(ydot);
+  for (std::size_t f = 0; f < mesh_spring_.size(); ++f)
+    for (std::size_t k = 0; k < 3; ++k) md[3 * f + k] = vs_[3 * std::size_t(mesh_spring_[f]) + k];
+  const std::size_t nf = fluid_->size();
+  fluid_->rhs_staged(t, y.subspan(0, nf), ydot.subspan(0, nf), mode);  // step 3
+  loads_on_rank0();                                                     // step 4
+  if (comm_.rank() != 0) return;
+  const std::span<const double> ys(ys_), loads(F_.data(), std::size_t(F_.size()));
+  dyn_->rhs(t, ys, loads, structure_range_.view(ydot));  // step 5
+  work_.view(ydot)[0] = dyn_->load_power(t, ys, loads);  // step 6
+}
+
+// The serial freestream_state: the freestream on the reference mesh, the case's q0 and v0.
+void DistributedCoupledModel::initial_state(std::span<double> y0) const {
+  std::fill(y0.begin(), y0.end(), 0.0);
+  const auto& o = setup_.dynamics;
+  ys_.assign(2 * n_free_, 0.0);
+  for (std::size_t i = 0; i < n_free_; ++i) {
+    if (o.q0.size() == Eigen::Index(n_free_)) ys_[i] = o.q0(Eigen::Index(i));
+    if (o.v0.size() == Eigen::Index(n_free_)) ys_[n_free_ + i] = o.v0(Eigen::Index(i));
+  }
+  if (comm_.rank() == 0) std::copy(ys_.begin(), ys_.end(), structure_range_.view(y0).begin());
+  auto xf = mesh_.view(y0);
+  for (std::size_t f = 0; f < mesh_spring_.size(); ++f)
+    for (std::size_t k = 0; k < 3; ++k) xf[3 * f + k] = spring_mesh_.x[3 * std::size_t(mesh_spring_[f]) + k];
+  mesh_state(y0, false);
+  fluid_->initial_state(y0.subspan(0, fluid_->size()));
+}
+
+double DistributedCoupledModel::fluid_stable_step(double t, std::span<const double> y) const {
+  mesh_state(y, true);
+  return fluid_->stable_step(t, y.subspan(0, fluid_->size()));
+}
+
+double DistributedCoupledModel::stable_step(double t, std::span<const double> y) const {
+  return std::min(fluid_stable_step(t, y), omega_max_ > 0 ? 1.0 / omega_max_ : INFINITY);
+}
+
+std::vector<std::string> DistributedCoupledModel::diagnostic_names() const {
+  std::vector<std::string> n = {"T [J]", "U [J]", "E_tot [J]", "W_e [J]", "E_tot - W_e [J]"};
+  if (probe_dof_ >= 0) n.push_back("probe_uz [m]");
+  return n;
+}
+
+// The serial diagnostics on rank 0, broadcast.
+void DistributedCoupledModel::diagnostics(double, std::span<const double> y, std::span<double> out) const {
+  std::vector<double> d(diagnostic_names().size(), 0.0);
+  if (comm_.rank() == 0) {
+    const auto ys = structure_range_.view(y);
+    const double T = dyn_->structure_kinetic_energy(ys), U = dyn_->structure_strain_energy(ys);
+    const double We = work_.view(y)[0];
+    d[0] = T, d[1] = U, d[2] = T + U, d[3] = We, d[4] = T + U - We;
+    if (probe_dof_ >= 0) d[5] = ys[std::size_t(probe_dof_)];
+  }
+  MPI_Bcast(d.data(), int(d.size()), MPI_DOUBLE, 0, comm_.comm());
+  std::copy(d.begin(), d.end(), out.begin());
+}
+
+void DistributedCoupledModel::summarize(double t, std::span<const double> y, Summary& s) const {
+  std::vector<double> d(diagnostic_names().size());
+  diagnostics(t, y, d);
+  s["E_tot"] = d[2];
+  s["W_e"] = d[3];
+  s["E_tot_minus_W_e"] = d[4];
+  s["map_worst_node_distance"] = map_->worst_node_distance();
+  s["map_worst_gauss_distance"] = map_->worst_gauss_distance();
+  s["dt_hint_fluid"] = fluid_stable_step(t, y);
+  s["dt_hint_structure"] = omega_max_ > 0 ? 1.0 / omega_max_ : INFINITY;
+  s["omega_max"] = omega_max_;
+  if (probe_dof_ >= 0) s["probe_uz"] = d[5];
+  s.declare({"dt_hint_fluid", "dt_hint_structure", "omega_max"}, SummaryKind::diagnostic);
+  s.declare("map_worst_node_distance", SummaryKind::diagnostic);
+  s.declare("map_worst_gauss_distance", SummaryKind::diagnostic);
+}
+
+}  // namespace dela::coupled

@@ -1,0 +1,112 @@
+// The coupled aeroelastic model (coupled_model.hpp) on MPI ranks (issue 15, item 3; built with
+// -DDELA_MPI=ON). The right-hand side is the serial one, steps 1-6 of coupled_model.hpp, with
+// the fluid and the mesh partitioned and the (small) structure kept on rank 0:
+//   state of rank r = [ fluid (U, V) of its owned dofs (euler/distributed_model.hpp),
+//                       structure (q, v): rank 0 only, mesh x_f of its owned free nodes,
+//                       W_e: rank 0 only ]
+// Per evaluation of f:
+//  0. rank 0 broadcasts (q, v) (2 x free dofs); the owned free positions go into the local
+//     positions and one halo exchange fills the ghosts' (width 3);
+//  1. every rank evaluates the wall positions and velocities of EVERY mapped wall node from
+//     (q, v), replicated (the Shepard guess of a free node reads its K nearest prescribed
+//     nodes, which may lie on another rank), with the serial arithmetic: bit-identical;
+//  2. spring sweeps on the rank's spring mesh = its local fluid mesh plus every global
+//     prescribed node as an isolated node (in the Shepard set, in no edge), all in ascending
+//     global order, so fem::SpringMesh is unchanged and its Shepard stencils and sweep sums
+//     are the serial ones term by term. A sweep is right on the owned and ring-1 nodes when its
+//     input is right on rings 0-2, so with the fluid's two ghost rings one exchange of the
+//     velocities after every second sweep (and after the last) keeps every local node right:
+//     sweeps = 3 costs 2 exchanges;
+//  3. the fluid: the DistributedEulerModel's local EulerModel on this external motion;
+//  4. wall pressures: each node that a structural Gauss point reads (the P1 pressure of its
+//     fluid face) is filled by the rank owning its dof, zero elsewhere, and one MPI_Reduce
+//     (sum) of that wall-sized vector brings them to rank 0: x + 0 + ... + 0 = x exactly, so
+//     rank 0's follower loads are the serial ones bit for bit (no Gauss-point sum in rank
+//     order);
+//  5.-6. rank 0: the plate rhs and dW_e/dt under those loads.
+// Why rank 0 and not a replicated structure rhs: only rank 0 holds ydot of the structure,
+// every rank needs (q, v) for the wall anyway (the broadcast), and a reduce to one rank is
+// cheaper than an allreduce; the structure costs the others nothing.
+// Results agree with the serial model to round-off of the fluid's own sums (the fixed-step
+// native scheme: 1e-12, tests/parallel/test_mpi_coupled.cpp).
+// Not distributed (refused on ranks by distributed_config.cpp): start = steady and the IMEX
+// split; a periodic fluid mesh (one node per dof is assumed by the velocity exchange).
+// Every public member is collective.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "core/model.hpp"
+#include "coupled/coupled_model.hpp"
+#include "euler/distributed_model.hpp"
+#include "fem/spring_mesh.hpp"
+#include "parallel/communicator.hpp"
+
+namespace dela::coupled {
+
+class DistributedCoupledModel final : public Model {
+ public:
+  // `global`: the same setup on every rank. Throws std::invalid_argument (on every rank alike)
+  // for what the serial model or the distributed fluid refuses, and for a periodic fluid mesh.
+  DistributedCoupledModel(CoupledSetup global, const parallel::Communicator& comm);
+
+  std::optional<StateDistribution> distribution() const override;
+  const StateLayout& layout() const override { return layout_; }
+  void initial_state(std::span<double> y0) const override;
+  void rhs(double t, std::span<const double> y, std::span<double> ydot) override {
+    rhs_staged(t, y, ydot, FreezeMode::evaluate);
+  }
+  bool has_freezable_part() const override { return fluid_->has_freezable_part(); }
+  void rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) override;
+  double stable_step(double t, std::span<const double> y) const override;
+  std::string time_label() const override { return "t [s]"; }
+  std::vector<std::string> diagnostic_names() const override;
+  void diagnostics(double t, std::span<const double> y, std::span<double> out) const override;
+  void summarize(double t, std::span<const double> y, Summary& s) const override;
+
+  // --- for tests -----------------------------------------------------------------------
+  const euler::DistributedEulerModel& fluid() const { return *fluid_; }
+  BlockHandle structure_range() const { return structure_range_; }  // empty off rank 0
+  BlockHandle mesh_block() const { return mesh_; }
+  BlockHandle work_block() const { return work_; }
+  // Global node of each entry of mesh_block() (owned free nodes, ascending).
+  const std::vector<int>& mesh_block_nodes() const { return mesh_global_; }
+
+ private:
+  // (q, v) of rank 0 on every rank (ys_), then steps 0-2: x_, v_ on the local fluid nodes.
+  void mesh_state(std::span<const double> y, bool broadcast) const;
+  // Step 4: the follower loads on rank 0 (F_), from the fluid state of the last evaluation.
+  void loads_on_rank0() const;
+  // Exchanges 3 values per local node (node = dof) of the spring mesh's array a.
+  void exchange_nodes(std::vector<double>& a) const;
+  double fluid_stable_step(double t, std::span<const double> y) const;
+
+  const parallel::Communicator& comm_;
+  CoupledSetup setup_;  // fluid mesh dropped after set-up
+  std::unique_ptr<euler::DistributedEulerModel> fluid_;
+  euler::ExternalMeshMotion* motion_ = nullptr;
+  std::unique_ptr<plate::PlateDynamics> dyn_;
+  std::unique_ptr<SurfaceMap> map_;  // on the global mesh (global node and face ids)
+  fem::SimplexMesh spring_mesh_;     // local nodes + every global prescribed node
+  std::unique_ptr<fem::SpringMesh> springs_;
+  std::vector<int> fluid_of_spring_;  // spring node -> local fluid node, -1 (isolated)
+  std::vector<int> spring_of_fluid_;  // local fluid node -> spring node
+  std::vector<int> wall_of_prescribed_;  // per spring prescribed node: wall node index, -1 fixed
+  std::vector<int> mesh_spring_;         // per mesh-block entry: its spring node
+  std::vector<int> mesh_global_;
+  // Step 4: per (element, Gauss point, side) the 3 entries of the load-node vector (-1: the
+  // side has no fluid); per load node its local fluid dof if this rank owns it, else -1.
+  std::vector<int> gauss_load_node_;
+  std::vector<int> load_node_dof_;
+  int probe_dof_ = -1;
+  double omega_max_ = 0.0;
+  StateLayout layout_;
+  BlockHandle structure_range_, mesh_, work_;
+  std::size_t n_free_ = 0;  // structural free dofs
+  mutable std::vector<double> ys_, xs_, vs_, vp_, x_, v_, pw_, pw_sum_, halo_;
+  mutable Eigen::VectorXd F_;
+  MPI_Comm comm_handle_;
+};
+
+}  // namespace dela::coupled
