@@ -51,6 +51,14 @@ if(DELA_MPI)
                        --euler_steady.irs_epsilon=0.5 --euler_steady.irs_sweeps=2 --integrator.cfl=2.5
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       set_tests_properties(mpi_steady_np${np} mpi_steady_smoothed_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
+      # The coupled model on ranks: the coarse panel case cut short, fixed-step native scheme.
+      add_test(NAME mpi_coupled_run_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/coupled_panel_euler.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_coupled_run_np${np} --run.t_end=0.004 --run.output_dt=0.001
+                       --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=1e-4
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      set_tests_properties(mpi_coupled_run_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
       # Per-rank checkpoints: a restart on N ranks equals the uninterrupted N-rank run (bit for
       # bit, fixed-step multistage scheme), and a checkpoint of another rank count is refused.
       add_test(NAME mpi_restart_np${np}

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""`mpirun -np N dela run` against the serial `dela run` of the same Euler case (label mpi).
+"""`mpirun -np N dela run` against the serial `dela run` of the same Euler or coupled case (label mpi).
 
 usage: mpi_run_compare.py DELA MPIEXEC NP CASE WORKDIR [--override ...]   (CASE's folder holds euler_vortex.cfg)
 
@@ -9,7 +9,8 @@ number to 1e-11 relative (the files print 12 significant digits, so two runs who
 only in order can differ in the last printed digit), summary.json (17 digits) to 1e-12, so a
 steady run stops at the same iteration; with --euler.vtu=pieces, flow.pvtu's pieces hold every
 cell of the serial flow.vtu once, with its values (mpi_pvtu.py); then bad input (more ranks
-than mesh nodes) exits 1 with one error line and writes nothing.
+than mesh nodes) exits 1 with one error line and writes nothing; for a coupled case, the
+options not distributed (IMEX, start = steady) exit 1 on every rank with one line, nothing written.
 """
 import json, os, re, shutil, subprocess, sys
 
@@ -90,6 +91,35 @@ if any(o.startswith("--euler_steady.") for o in overrides):
     lines = [l for l in r.stderr.splitlines() if l.startswith("dela:")]
     if r.returncode != 1 or len(lines) != 1 or "irs_sweeps: at most 2" not in lines[0] or (os.path.exists(bad) and os.listdir(bad)):
         failures.append(f"irs_sweeps = 3 on ranks: exit {r.returncode}, dela lines {lines}")
+
+# The coupled model on ranks: what is not distributed (the IMEX split, start = steady) exits 1
+# on every rank with one line, and nothing is written.
+# Its history columns are energies of order 1e-4 J and deflections of 1e-5 m: compared relative
+# to each column's largest |value| (1e-11: 12 printed digits), not to max(|x|, 1) as above, and
+# its summary values relative to themselves (1e-12, 17 digits).
+if os.path.basename(case).startswith("coupled"):
+    rows = [[[float(v) for v in l.split(",")] for l in open(os.path.join(d, "history.csv")) if l[0].isdigit() or l[0] == "-"]
+            for d in (ser, par)]
+    if len(rows[0]) != len(rows[1]) or not rows[0]:
+        failures.append(f"coupled history.csv: {len(rows[0])} rows serial, {len(rows[1])} with {nranks} ranks")
+    else:
+        worst = 0.0
+        for c in range(len(rows[0][0])):
+            scale = max(abs(r[c]) for r in rows[0]) or 1.0
+            worst = max([worst] + [abs(a[c] - b[c]) / scale for a, b in zip(*rows)])
+        print(f"coupled history.csv: worst difference relative to its column's scale {worst:.3g}")
+        if worst > 1e-11:
+            failures.append(f"coupled history.csv: worst column-relative difference {worst:.3g} > 1e-11")
+    for k, v in s.items():
+        if isinstance(v, float) and k in p and abs(v - p[k]) > 1e-12 * abs(v):
+            failures.append(f"coupled summary.json {k}: {v!r} serial, {p[k]!r} with {nranks} ranks")
+    for extra in (["--integrator.method=imex", "--integrator.table=ARKODE_ARK436L2SA_DIRK_6_3_4"],
+                  ["--coupled.start=steady"]):
+        bad = os.path.join(work, "bad_coupled")
+        r = subprocess.run(mpi + [dela] + args + ["--output", bad] + extra, env=env, capture_output=True, text=True)
+        lines = [l for l in r.stderr.splitlines() if l.startswith("dela:")]
+        if r.returncode != 1 or len(lines) != 1 or "is not distributed" not in lines[0] or os.path.exists(bad):
+            failures.append(f"coupled {' '.join(extra)} on ranks: exit {r.returncode}, dela lines {lines}")
 
 for f in failures:
     print("FAIL:", f)

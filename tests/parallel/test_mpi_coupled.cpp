@@ -1,0 +1,178 @@
+// Under mpiexec -n 2 and -n 3 (label mpi): the coupled aeroelastic model on ranks
+// (coupled/distributed_model.hpp) gives the serial answer. Each rank also builds the serial
+// CoupledModel of the same case and compares, by global id, its owned fluid dofs and free mesh
+// nodes, and on rank 0 the structure (q, v) and W_e:
+//   - the right-hand side at a deformed, moving state (the plate displaced and moving in its
+//     first mode, so the wall, the Shepard guess across ranks, the spring sweeps and the loads
+//     all matter) to 1e-13 relative per block;
+//   - 30 steps of the fixed-step native 4-stage scheme (dissipation frozen) to 1e-12 relative
+//     per block (sums of the fluid in another order: round-off, not bit for bit), with the
+//     plate's motion itself far above that (the control);
+//   - the stable-step hint equals the serial one.
+// The case: a 1 m x 1 m simply supported thick plate (von Karman, lumped mass) as the floor of
+// a fluid box [0,1]^2 x [0,0.5] (9 x 9 x 5 nodes), far field elsewhere, M = 0.5.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "core/case_runner.hpp"
+#include "core/config.hpp"
+#include "core/integrator.hpp"
+#include "core/registry.hpp"
+#include "coupled/coupled_config.hpp"
+#include "coupled/distributed_model.hpp"
+#include "parallel/communicator.hpp"
+
+namespace dela::coupled {
+namespace {
+
+const char* kBox =
+    "[case]\nmodel = coupled\nanalysis = transient\n[run]\nt_end = 1e-3\n"
+    "[integrator]\nmethod = erk\n"
+    "[coupled]\nrho_inf = 1.2\na_inf = 3400\nupper_groups = zmin\n"
+    "[euler]\nmach = 0.5\nthreads = 1\n"
+    "[euler_mesh]\nbox_n = 8, 8, 4\nbox_lo = 0, 0, 0\nbox_hi = 1, 1, 0.5\n"
+    "[euler_boundary]\nzmin = wall\nxmin = farfield\nxmax = farfield\nymin = farfield\nymax = farfield\n"
+    "zmax = farfield\n"
+    "[plate_fe]\nstructure = von-karman-global\nn_chord = 4\nn_span = 4\nE = 7e10\nnu = 0.3\nrho = 2700\n"
+    "thickness = 0.05\nmass = lumped\nsupports = root, tip: uz, ry, uy; leading, trailing: uz, rx, ux\n"
+    "probe = centre\ninitial = mode_velocity\ninitial_mode = 1\ninitial_velocity = 20.0\n";
+
+Config box_config() { return load_case(RawConfig::from_text(kBox, "box")); }
+
+// Worst relative differences of the distributed state (or rhs) from the serial one, per block:
+// fluid and mesh over their owned entries (relative to the block's max |serial|), structure and
+// W_e on rank 0; maxima over the ranks.
+struct Diff {
+  double fluid = 0, mesh = 0, structure = 0, work = 0;
+};
+
+double block_max(std::span<const double> v) {
+  double m = 0;
+  for (double a : v) m = std::max(m, std::abs(a));
+  return m;
+}
+
+Diff compare(const DistributedCoupledModel& d, std::span<const double> yd, const CoupledModel& s,
+             std::span<const double> ys) {
+  const parallel::Communicator& comm = d.fluid().comm();
+  Diff r;
+  const auto& plan = d.fluid().part().plan;
+  const int nv = d.fluid().nvar();
+  // Fluid: U and V of the owned dofs (the serial fluid layout: U per dof, then V per dof).
+  const auto sf = s.fluid_range().view(ys);
+  const auto Us = s.fluid().fluid_block().view(sf), Vs = s.fluid().volume_block().view(sf);
+  const auto Ud = d.fluid().fluid_block().view(yd), Vd = d.fluid().volume_block().view(yd);
+  const double su = block_max(Us), sv = block_max(Vs);
+  for (int l = 0; l < plan.n_owned; ++l) {
+    const auto g = std::size_t(plan.global[std::size_t(l)]);
+    for (int k = 0; k < nv; ++k)
+      r.fluid = std::max(r.fluid, std::abs(Ud[std::size_t(l * nv + k)] - Us[g * std::size_t(nv) + std::size_t(k)]) / su);
+    r.fluid = std::max(r.fluid, std::abs(Vd[std::size_t(l)] - Vs[g]) / sv);
+  }
+  // Mesh: the free positions (or velocities) of the owned free nodes.
+  const auto Ms = s.mesh_block().view(ys), Md = d.mesh_block().view(yd);
+  const double sm = block_max(Ms);
+  for (std::size_t f = 0; f < d.mesh_block_nodes().size(); ++f) {
+    const auto i = std::size_t(s.springs().free_index(d.mesh_block_nodes()[f]));
+    for (std::size_t k = 0; k < 3; ++k) r.mesh = std::max(r.mesh, std::abs(Md[3 * f + k] - Ms[3 * i + k]) / sm);
+  }
+  if (comm.rank() == 0) {
+    const auto Ss = s.structure_range().view(ys), Sd = d.structure_range().view(yd);
+    const double ss = block_max(Ss);
+    for (std::size_t i = 0; i < Ss.size(); ++i) r.structure = std::max(r.structure, std::abs(Sd[i] - Ss[i]) / ss);
+    const double ws = s.work_block().view(ys)[0], wd = d.work_block().view(yd)[0];
+    r.work = std::abs(wd - ws) / std::max(std::abs(ws), 1e-300);
+  }
+  r.fluid = comm.max(r.fluid), r.mesh = comm.max(r.mesh), r.structure = comm.max(r.structure), r.work = comm.max(r.work);
+  return r;
+}
+
+struct Pair {
+  parallel::Communicator comm;
+  std::unique_ptr<CoupledModel> serial = make_coupled_model(box_config());
+  DistributedCoupledModel dist{serial->setup(), comm};
+  std::vector<double> ys = std::vector<double>(serial->size()), yd = std::vector<double>(dist.size());
+  Pair() {
+    serial->initial_state(ys);
+    dist.initial_state(yd);
+  }
+};
+
+// The plate displaced by a multiple of its (initial) modal velocity: a deformed wall.
+void displace(Pair& p, double tau) {
+  const std::size_t n = p.serial->setup().structure->num_free();
+  auto qs = p.serial->structure_range().view(std::span<double>(p.ys));
+  for (std::size_t i = 0; i < n; ++i) qs[i] = tau * qs[n + i];
+  if (p.comm.rank() == 0) {
+    auto qd = p.dist.structure_range().view(std::span<double>(p.yd));
+    for (std::size_t i = 0; i < n; ++i) qd[i] = tau * qd[n + i];
+  }
+}
+
+TEST(MpiCoupled, InitialStateIsTheSerialOne) {
+  Pair p;
+  const Diff d = compare(p.dist, p.yd, *p.serial, p.ys);
+  EXPECT_EQ(d.fluid, 0.0);
+  EXPECT_EQ(d.mesh, 0.0);
+  EXPECT_EQ(d.structure, 0.0);
+}
+
+TEST(MpiCoupled, RhsOfADeformedMovingStateIsTheSerialOne) {
+  Pair p;
+  displace(p, 2e-4);  // ~ 4 mm at 20 m/s: 8 % of the plate thickness
+  std::vector<double> fs(p.ys.size()), fd(p.yd.size());
+  p.serial->rhs(0.0, p.ys, fs);
+  p.dist.rhs(0.0, p.yd, fd);
+  const Diff d = compare(p.dist, fd, *p.serial, fs);
+  if (p.comm.rank() == 0)
+    std::printf("[mpi] %d ranks, coupled rhs: fluid %.3g, mesh %.3g, structure %.3g, W_e %.3g\n", p.comm.size(),
+                d.fluid, d.mesh, d.structure, d.work);
+  EXPECT_LE(d.fluid, 1e-13);
+  EXPECT_LE(d.mesh, 1e-13);
+  EXPECT_LE(d.structure, 1e-13);
+  EXPECT_LE(d.work, 1e-13);
+  EXPECT_EQ(p.dist.stable_step(0.0, p.yd), p.serial->stable_step(0.0, p.ys));
+}
+
+TEST(MpiCoupled, NativeSchemeRunGivesTheSerialAnswer) {
+  Pair p;
+  const double dt = 0.5 * p.serial->stable_step(0.0, p.ys), t_end = 30 * dt;
+  const std::vector<double> y0 = p.ys;
+  auto integrate = [&](Model& m, std::vector<double>& y) {
+    const std::string text = "[case]\nmodel = verification_ode\n[run]\nt_end = " + exact_real(t_end) +
+                             "\n[integrator]\nmethod = multistage\ntable = SEBER_BENDIKSEN_4STAGE\ndt = " +
+                             exact_real(dt) + "\n";
+    auto integ = registry().integrators().make(load_case(RawConfig::from_text(text, "test")));
+    integ->init(m, 0.0, y, 0.0);
+    integ->set_stop_time(t_end);
+    integ->advance(t_end, y);
+  };
+  integrate(*p.serial, p.ys);
+  integrate(p.dist, p.yd);
+  const Diff d = compare(p.dist, p.yd, *p.serial, p.ys);
+  // The control: how far the plate and the mesh moved (relative, as the differences are).
+  const auto s1 = p.serial->structure_range().view(std::span<const double>(p.ys));
+  const auto s0 = p.serial->structure_range().view(std::span<const double>(y0));
+  double moved = 0;
+  for (std::size_t i = 0; i < s1.size(); ++i) moved = std::max(moved, std::abs(s1[i] - s0[i]) / block_max(s1));
+  const auto m1 = p.serial->mesh_block().view(std::span<const double>(p.ys));
+  const auto m0 = p.serial->mesh_block().view(std::span<const double>(y0));
+  double mesh_moved = 0;
+  for (std::size_t i = 0; i < m1.size(); ++i) mesh_moved = std::max(mesh_moved, std::abs(m1[i] - m0[i]));
+  if (p.comm.rank() == 0)
+    std::printf("[mpi] %d ranks, coupled native scheme, 30 steps of %.3g s: fluid %.3g, mesh %.3g, structure %.3g, "
+                "W_e %.3g (structure moved %.3g relative, mesh nodes up to %.3g m)\n",
+                p.comm.size(), dt, d.fluid, d.mesh, d.structure, d.work, moved, mesh_moved);
+  EXPECT_LE(d.fluid, 1e-12);
+  EXPECT_LE(d.mesh, 1e-12);
+  EXPECT_LE(d.structure, 1e-12);
+  EXPECT_LE(d.work, 1e-12);
+  EXPECT_GT(moved, 1e-3);
+  EXPECT_GT(mesh_moved, 1e-6);
+}
+
+}  // namespace
+}  // namespace dela::coupled
