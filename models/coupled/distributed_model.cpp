@@ -125,11 +125,12 @@ DistributedCoupledModel::DistributedCoupledModel(CoupledSetup setup, const paral
   F_.setZero(Eigen::Index(n_free_));
   if (setup_.dynamics.probe_node >= 0) probe_dof_ = setup_.structure->free_index(setup_.dynamics.probe_node, 2);
   omega_max_ = highest_frequency(*setup_.structure);
+  global_size_ = comm.sum(long(layout_.size()));
 }
 
 std::optional<StateDistribution> DistributedCoupledModel::distribution() const {
   auto d = fluid_->distribution();
-  d->global_size = comm_.sum(long(layout_.size()));
+  d->global_size = global_size_;  // not collective: a checkpoint asks for it on its own
   d->partition += ", " + std::to_string(mesh_.count) + " free mesh nodes, structure on rank 0";
   return d;
 }

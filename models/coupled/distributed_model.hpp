@@ -31,7 +31,7 @@
 // native scheme: 1e-12, tests/parallel/test_mpi_coupled.cpp).
 // Not distributed (refused on ranks by distributed_config.cpp): start = steady and the IMEX
 // split; a periodic fluid mesh (one node per dof is assumed by the velocity exchange).
-// Every public member is collective.
+// Every public member is collective but distribution().
 #pragma once
 
 #include <memory>
@@ -104,6 +104,7 @@ class DistributedCoupledModel final : public Model {
   StateLayout layout_;
   BlockHandle structure_range_, mesh_, work_;
   std::size_t n_free_ = 0;  // structural free dofs
+  long global_size_ = 0;    // of the state over all ranks
   mutable std::vector<double> ys_, xs_, vs_, vp_, x_, v_, pw_, pw_sum_, halo_;
   mutable Eigen::VectorXd F_;
   MPI_Comm comm_handle_;
