@@ -238,10 +238,14 @@ void DistributedCoupledModel::rhs_staged(double t, std::span<const double> y, st
   const std::size_t nf = fluid_->size();
   fluid_->rhs_staged(t, y.subspan(0, nf), ydot.subspan(0, nf), mode);  // step 3
   loads_on_rank0();                                                     // step 4
-  if (comm_.rank() != 0) return;
-  const std::span<const double> ys(ys_), loads(F_.data(), std::size_t(F_.size()));
-  dyn_->rhs(t, ys, loads, structure_range_.view(ydot));  // step 5
-  work_.view(ydot)[0] = dyn_->load_power(t, ys, loads);  // step 6
+  // Steps 5-6 on rank 0; a structure that fails there fails on every rank (the others would
+  // wait in the next evaluation's broadcast).
+  parallel::all_or_none(comm_, [&] {
+    if (comm_.rank() != 0) return;
+    const std::span<const double> ys(ys_), loads(F_.data(), std::size_t(F_.size()));
+    dyn_->rhs(t, ys, loads, structure_range_.view(ydot));  // step 5
+    work_.view(ydot)[0] = dyn_->load_power(t, ys, loads);  // step 6
+  });
 }
 
 // The serial freestream_state: the freestream on the reference mesh, the case's q0 and v0.
