@@ -8,7 +8,8 @@
 //   - 30 steps of the fixed-step native 4-stage scheme (dissipation frozen) to 1e-12 relative
 //     per block (sums of the fluid in another order: round-off, not bit for bit), with the
 //     plate's motion itself far above that (the control);
-//   - the stable-step hint equals the serial one.
+//   - the stable-step hint equals the serial one;
+//   - a negative density on the last rank only is a RecoverableStateError on every rank.
 // The case: a 1 m x 1 m simply supported thick plate (von Karman, lumped mass) as the floor of
 // a fluid box [0,1]^2 x [0,0.5] (9 x 9 x 5 nodes), far field elsewhere, M = 0.5.
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@
 
 #include "core/case_runner.hpp"
 #include "core/config.hpp"
+#include "core/errors.hpp"
 #include "core/integrator.hpp"
 #include "core/registry.hpp"
 #include "coupled/coupled_config.hpp"
@@ -172,6 +174,13 @@ TEST(MpiCoupled, NativeSchemeRunGivesTheSerialAnswer) {
   EXPECT_LE(d.work, 1e-12);
   EXPECT_GT(moved, 1e-3);
   EXPECT_GT(mesh_moved, 1e-6);
+}
+
+TEST(MpiCoupled, ANonPhysicalStateOnOneRankIsRecoverableOnEvery) {
+  Pair p;
+  if (p.comm.rank() == p.comm.size() - 1) p.dist.fluid().fluid_block().view(std::span<double>(p.yd))[0] = -1.0;
+  std::vector<double> f(p.yd.size());
+  EXPECT_THROW(p.dist.rhs(0.0, p.yd, f), RecoverableStateError);
 }
 
 }  // namespace
