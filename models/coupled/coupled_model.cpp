@@ -1,5 +1,6 @@
 // CoupledModel: the coupled right-hand side of coupled_model.hpp, step by step.
 #include "coupled/coupled_model.hpp"
+#include "coupled/coupled_steps.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -68,16 +69,12 @@ void CoupledModel::wall_state(std::span<const double> y, std::vector<double>& x)
     for (std::size_t k = 0; k < 3; ++k) x[3 * std::size_t(free[f]) + k] = xf[3 * f + k];
   const auto& pres = springs_->prescribed_nodes();
   vp_.assign(3 * pres.size(), 0.0);
-  for (std::size_t p = 0; p < pres.size(); ++p) {
-    const int w = wall_of_prescribed_[p];
-    if (w < 0) continue;
-    const WallNodeMap& wm = map_->wall_nodes()[std::size_t(w)];
-    const plate::SurfacePoint sp = plate::surface_point(*setup_.structure, std::size_t(wm.element), wm.A, wm.z, q, qd);
+  wall_points(*setup_.structure, *map_, wall_of_prescribed_, q, qd, [&](std::size_t p, const plate::SurfacePoint& sp) {
     for (std::size_t k = 0; k < 3; ++k) {
       x[3 * std::size_t(pres[p]) + k] = sp.x(Eigen::Index(k));
       vp_[3 * p + k] = sp.v(Eigen::Index(k));
     }
-  }
+  });
 }
 
 void CoupledModel::mesh_state(std::span<const double> y, std::vector<double>& x, std::vector<double>& v) const {
@@ -110,25 +107,11 @@ void CoupledModel::loads_from_pressure(std::span<const double> y, const std::vec
   const auto& m = fluid_->mesh();
   const auto ys = structure_range_.view(y);
   const CMap q(ys.data(), Eigen::Index(s.num_free()));
-  F.setZero(Eigen::Index(s.num_free()));
-  const std::size_t ng = map_->gauss_per_element();
-  std::vector<double> dp(ng);
-  for (std::size_t e = 0; e < s.mesh().num_elements(); ++e) {
-    for (std::size_t g = 0; g < ng; ++g) {
-      double ps[2];
-      for (int side = 0; side < 2; ++side) {
-        const GaussFaceMap& gm = map_->gauss(e, g, side);
-        if (gm.face < 0) {
-          ps[side] = setup_.side_pressure[std::size_t(side)];
-          continue;
-        }
-        const int* fn = m.face(std::size_t(gm.face));
-        ps[side] = gm.B[0] * p[std::size_t(fn[0])] + gm.B[1] * p[std::size_t(fn[1])] + gm.B[2] * p[std::size_t(fn[2])];
-      }
-      dp[g] = ps[1] - ps[0];  // lower - upper, along the current normal
-    }
-    plate::add_pressure_loads(s, e, q, dp, F);
-  }
+  auto face_pressure = [&](std::size_t, std::size_t, int, const GaussFaceMap& gm) {
+    const int* fn = m.face(std::size_t(gm.face));
+    return gm.B[0] * p[std::size_t(fn[0])] + gm.B[1] * p[std::size_t(fn[1])] + gm.B[2] * p[std::size_t(fn[2])];
+  };
+  follower_loads(s, *map_, setup_.side_pressure, q, face_pressure, F);
 }
 
 void CoupledModel::rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) {
@@ -219,30 +202,17 @@ double CoupledModel::strain_energy(std::span<const double> y) const {
   return dyn_->structure_strain_energy(structure_range_.view(y));
 }
 
-std::vector<std::string> CoupledModel::diagnostic_names() const {
-  std::vector<std::string> n = {"T [J]", "U [J]", "E_tot [J]", "W_e [J]", "E_tot - W_e [J]"};
-  if (probe_dof_ >= 0) n.push_back("probe_uz [m]");
-  return n;
-}
+std::vector<std::string> CoupledModel::diagnostic_names() const { return diagnostic_columns(probe_dof_ >= 0); }
 
 void CoupledModel::diagnostics(double, std::span<const double> y, std::span<double> out) const {
-  const double T = kinetic_energy(y), U = strain_energy(y), We = work_.view(y)[0];
-  out[0] = T, out[1] = U, out[2] = T + U, out[3] = We, out[4] = T + U - We;
-  if (probe_dof_ >= 0) out[5] = structure_range_.view(y)[std::size_t(probe_dof_)];
+  diagnostic_values(kinetic_energy(y), strain_energy(y), work_.view(y)[0], probe_dof_ >= 0,
+                    probe_dof_ >= 0 ? structure_range_.view(y)[std::size_t(probe_dof_)] : 0.0, out);
 }
 
 void CoupledModel::summarize(double t, std::span<const double> y, Summary& s) const {
   std::vector<double> d(diagnostic_names().size());
   diagnostics(t, y, d);
-  s["E_tot"] = d[2];
-  s["W_e"] = d[3];
-  s["E_tot_minus_W_e"] = d[4];
-  s["map_worst_node_distance"] = map_->worst_node_distance();
-  s["map_worst_gauss_distance"] = map_->worst_gauss_distance();
-  s["dt_hint_fluid"] = fluid_stable_step(t, y);
-  s["dt_hint_structure"] = structure_stable_step();
-  s["omega_max"] = omega_max_;
-  if (probe_dof_ >= 0) s["probe_uz"] = d[5];
+  summarize_run(d, probe_dof_ >= 0, *map_, fluid_stable_step(t, y), structure_stable_step(), omega_max_, s);
   if (!steady_history_.empty()) {
     const auto& last = steady_history_.back();
     s["steady_steps"] = double(last.step);
@@ -252,9 +222,6 @@ void CoupledModel::summarize(double t, std::span<const double> y, Summary& s) co
     s.declare({"steady_steps"}, SummaryKind::counter);
     s.declare({"steady_pseudo_time", "steady_fluid_residual", "steady_structure_residual"}, SummaryKind::diagnostic);
   }
-  s.declare({"dt_hint_fluid", "dt_hint_structure", "omega_max"}, SummaryKind::diagnostic);
-  s.declare("map_worst_node_distance", SummaryKind::diagnostic);
-  s.declare("map_worst_gauss_distance", SummaryKind::diagnostic);
 }
 
 }  // namespace dela::coupled

@@ -4,13 +4,12 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <stdexcept>
 #include <string>
 
+#include "coupled/coupled_steps.hpp"
 #include "euler/gas.hpp"
 #include "parallel/collective.hpp"
-#include "plate_fe/surface.hpp"
 
 namespace dela::coupled {
 
@@ -169,16 +168,12 @@ void DistributedCoupledModel::mesh_state(std::span<const double> y, bool broadca
   const CMap q(ys_.data(), Eigen::Index(n_free_)), qd(ys_.data() + n_free_, Eigen::Index(n_free_));
   const auto& pres = springs_->prescribed_nodes();
   vp_.assign(3 * pres.size(), 0.0);
-  for (std::size_t p = 0; p < pres.size(); ++p) {
-    const int w = wall_of_prescribed_[p];
-    if (w < 0) continue;
-    const WallNodeMap& wm = map_->wall_nodes()[std::size_t(w)];
-    const plate::SurfacePoint sp = plate::surface_point(*setup_.structure, std::size_t(wm.element), wm.A, wm.z, q, qd);
+  wall_points(*setup_.structure, *map_, wall_of_prescribed_, q, qd, [&](std::size_t p, const plate::SurfacePoint& sp) {
     for (std::size_t k = 0; k < 3; ++k) {
       xs_[3 * std::size_t(pres[p]) + k] = sp.x(Eigen::Index(k));
       vp_[3 * p + k] = sp.v(Eigen::Index(k));
     }
-  }
+  });
   // 2. the sweeps, one exchange per two (two ghost rings) and after the last.
   springs_->guess(vp_, vs_);
   const int sweeps = setup_.spring.sweeps;
@@ -205,29 +200,15 @@ void DistributedCoupledModel::loads_on_rank0() const {
   pw_sum_.resize(pw_.size());
   MPI_Reduce(pw_.data(), pw_sum_.data(), int(pw_.size()), MPI_DOUBLE, MPI_SUM, 0, comm_.comm());
   if (comm_.rank() != 0) return;
-  // The serial loads_from_pressure with the load-node vector in place of the node pressures.
-  const auto& s = *setup_.structure;
+  // The serial loads with the load-node vector in place of the node pressures.
   const CMap q(ys_.data(), Eigen::Index(n_free_));
-  F_.setZero(Eigen::Index(n_free_));
   const std::size_t ng = map_->gauss_per_element();
-  std::vector<double> dp(ng);
-  for (std::size_t e = 0; e < s.mesh().num_elements(); ++e) {
-    for (std::size_t g = 0; g < ng; ++g) {
-      double ps[2];
-      for (int side = 0; side < 2; ++side) {
-        const GaussFaceMap& gm = map_->gauss(e, g, side);
-        if (gm.face < 0) {
-          ps[side] = setup_.side_pressure[std::size_t(side)];
-          continue;
-        }
-        const int* j = &gauss_load_node_[((e * ng + g) * 2 + std::size_t(side)) * 3];
-        ps[side] = gm.B[0] * pw_sum_[std::size_t(j[0])] + gm.B[1] * pw_sum_[std::size_t(j[1])] +
-                   gm.B[2] * pw_sum_[std::size_t(j[2])];
-      }
-      dp[g] = ps[1] - ps[0];  // lower - upper, along the current normal
-    }
-    plate::add_pressure_loads(s, e, q, dp, F_);
-  }
+  auto face_pressure = [&](std::size_t e, std::size_t g, int side, const GaussFaceMap& gm) {
+    const int* j = &gauss_load_node_[((e * ng + g) * 2 + std::size_t(side)) * 3];
+    return gm.B[0] * pw_sum_[std::size_t(j[0])] + gm.B[1] * pw_sum_[std::size_t(j[1])] +
+           gm.B[2] * pw_sum_[std::size_t(j[2])];
+  };
+  follower_loads(*setup_.structure, *map_, setup_.side_pressure, q, face_pressure, F_);
 }
 
 void DistributedCoupledModel::rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) {
@@ -274,21 +255,15 @@ double DistributedCoupledModel::stable_step(double t, std::span<const double> y)
   return std::min(fluid_stable_step(t, y), omega_max_ > 0 ? 1.0 / omega_max_ : INFINITY);
 }
 
-std::vector<std::string> DistributedCoupledModel::diagnostic_names() const {
-  std::vector<std::string> n = {"T [J]", "U [J]", "E_tot [J]", "W_e [J]", "E_tot - W_e [J]"};
-  if (probe_dof_ >= 0) n.push_back("probe_uz [m]");
-  return n;
-}
+std::vector<std::string> DistributedCoupledModel::diagnostic_names() const { return diagnostic_columns(probe_dof_ >= 0); }
 
 // The serial diagnostics on rank 0, broadcast.
 void DistributedCoupledModel::diagnostics(double, std::span<const double> y, std::span<double> out) const {
-  std::vector<double> d(diagnostic_names().size(), 0.0);
+  std::vector<double> d(out.size(), 0.0);
   if (comm_.rank() == 0) {
     const auto ys = structure_range_.view(y);
-    const double T = dyn_->structure_kinetic_energy(ys), U = dyn_->structure_strain_energy(ys);
-    const double We = work_.view(y)[0];
-    d[0] = T, d[1] = U, d[2] = T + U, d[3] = We, d[4] = T + U - We;
-    if (probe_dof_ >= 0) d[5] = ys[std::size_t(probe_dof_)];
+    diagnostic_values(dyn_->structure_kinetic_energy(ys), dyn_->structure_strain_energy(ys), work_.view(y)[0],
+                      probe_dof_ >= 0, probe_dof_ >= 0 ? ys[std::size_t(probe_dof_)] : 0.0, d);
   }
   MPI_Bcast(d.data(), int(d.size()), MPI_DOUBLE, 0, comm_.comm());
   std::copy(d.begin(), d.end(), out.begin());
@@ -297,18 +272,8 @@ void DistributedCoupledModel::diagnostics(double, std::span<const double> y, std
 void DistributedCoupledModel::summarize(double t, std::span<const double> y, Summary& s) const {
   std::vector<double> d(diagnostic_names().size());
   diagnostics(t, y, d);
-  s["E_tot"] = d[2];
-  s["W_e"] = d[3];
-  s["E_tot_minus_W_e"] = d[4];
-  s["map_worst_node_distance"] = map_->worst_node_distance();
-  s["map_worst_gauss_distance"] = map_->worst_gauss_distance();
-  s["dt_hint_fluid"] = fluid_stable_step(t, y);
-  s["dt_hint_structure"] = omega_max_ > 0 ? 1.0 / omega_max_ : INFINITY;
-  s["omega_max"] = omega_max_;
-  if (probe_dof_ >= 0) s["probe_uz"] = d[5];
-  s.declare({"dt_hint_fluid", "dt_hint_structure", "omega_max"}, SummaryKind::diagnostic);
-  s.declare("map_worst_node_distance", SummaryKind::diagnostic);
-  s.declare("map_worst_gauss_distance", SummaryKind::diagnostic);
+  summarize_run(d, probe_dof_ >= 0, *map_, fluid_stable_step(t, y), omega_max_ > 0 ? 1.0 / omega_max_ : INFINITY,
+                omega_max_, s);
 }
 
 }  // namespace dela::coupled

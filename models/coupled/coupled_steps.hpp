@@ -1,0 +1,79 @@
+// Steps 1 and 4 of the coupled rhs (coupled_model.hpp) and the history and summary values,
+// written once for the serial model and the distributed one (distributed_model.hpp), which
+// differ only in where the values live.
+#pragma once
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/model.hpp"
+#include "coupled/surface_map.hpp"
+#include "plate_fe/surface.hpp"
+
+namespace dela::coupled {
+
+// Step 1: for every prescribed node p with wall_of_prescribed[p] >= 0, its point on the
+// structure's surface at (q, qd): set(p, plate::SurfacePoint).
+template <class Vec, class Set>
+void wall_points(const plate::PlateStructure& s, const SurfaceMap& map, const std::vector<int>& wall_of_prescribed,
+                 const Vec& q, const Vec& qd, Set&& set) {
+  for (std::size_t p = 0; p < wall_of_prescribed.size(); ++p) {
+    const int w = wall_of_prescribed[p];
+    if (w < 0) continue;
+    const WallNodeMap& wm = map.wall_nodes()[std::size_t(w)];
+    set(p, plate::surface_point(s, std::size_t(wm.element), wm.A, wm.z, q, qd));
+  }
+}
+
+// Step 4: F = the follower loads of dp = p_lower - p_upper per Gauss point, the P1 pressure of
+// a side with fluid being face_pressure(e, g, side, map.gauss(e, g, side)) and side_pressure
+// otherwise.
+template <class Vec, class FacePressure>
+void follower_loads(const plate::PlateStructure& s, const SurfaceMap& map, const std::array<double, 2>& side_pressure,
+                    const Vec& q, FacePressure&& face_pressure, Eigen::VectorXd& F) {
+  F.setZero(Eigen::Index(s.num_free()));
+  const std::size_t ng = map.gauss_per_element();
+  std::vector<double> dp(ng);
+  for (std::size_t e = 0; e < s.mesh().num_elements(); ++e) {
+    for (std::size_t g = 0; g < ng; ++g) {
+      double ps[2];
+      for (int side = 0; side < 2; ++side) {
+        const GaussFaceMap& gm = map.gauss(e, g, side);
+        ps[side] = gm.face < 0 ? side_pressure[std::size_t(side)] : face_pressure(e, g, side, gm);
+      }
+      dp[g] = ps[1] - ps[0];  // lower - upper, along the current normal
+    }
+    plate::add_pressure_loads(s, e, q, dp, F);
+  }
+}
+
+// The history columns: T, U, E_tot, W_e, E_tot - W_e [, u_z at the probe].
+inline std::vector<std::string> diagnostic_columns(bool probe) {
+  std::vector<std::string> n = {"T [J]", "U [J]", "E_tot [J]", "W_e [J]", "E_tot - W_e [J]"};
+  if (probe) n.push_back("probe_uz [m]");
+  return n;
+}
+inline void diagnostic_values(double T, double U, double We, bool probe, double probe_uz, std::span<double> out) {
+  out[0] = T, out[1] = U, out[2] = T + U, out[3] = We, out[4] = T + U - We;
+  if (probe) out[5] = probe_uz;
+}
+// The summary from the diagnostics d, the map and the stable-step hints.
+inline void summarize_run(std::span<const double> d, bool probe, const SurfaceMap& map, double dt_fluid,
+                          double dt_structure, double omega_max, Summary& s) {
+  s["E_tot"] = d[2];
+  s["W_e"] = d[3];
+  s["E_tot_minus_W_e"] = d[4];
+  s["map_worst_node_distance"] = map.worst_node_distance();
+  s["map_worst_gauss_distance"] = map.worst_gauss_distance();
+  s["dt_hint_fluid"] = dt_fluid;
+  s["dt_hint_structure"] = dt_structure;
+  s["omega_max"] = omega_max;
+  if (probe) s["probe_uz"] = d[5];
+  s.declare({"dt_hint_fluid", "dt_hint_structure", "omega_max"}, SummaryKind::diagnostic);
+  s.declare("map_worst_node_distance", SummaryKind::diagnostic);
+  s.declare("map_worst_gauss_distance", SummaryKind::diagnostic);
+}
+
+}  // namespace dela::coupled
