@@ -149,6 +149,14 @@ void DistributedCoupledModel::exchange_nodes(std::vector<double>& a) const {
         a[3 * std::size_t(spring_of_fluid_[l]) + k] = halo_[3 * std::size_t(part.local.dof[l]) + k];
 }
 
+long DistributedCoupledModel::halo_bytes_per_rhs() const {
+  const int sweeps = setup_.spring.sweeps, velocity_exchanges = sweeps / 2 + sweeps % 2;
+  const long node = parallel::Communicator::exchange_bytes(fluid_->part().plan, 3);
+  const long bcast = comm_.rank() == 0 ? long(2 * n_free_ * sizeof(double)) : 0;
+  return fluid_->halo_bytes_per_rhs() + (1 + velocity_exchanges) * node + bcast +
+         long(load_node_dof_.size() * sizeof(double));
+}
+
 void DistributedCoupledModel::mesh_state(std::span<const double> y, bool broadcast) const {
   // 0. (q, v) on every rank; the free positions, ghosts exchanged.
   ys_.resize(2 * n_free_);

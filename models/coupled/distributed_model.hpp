@@ -72,6 +72,10 @@ class DistributedCoupledModel final : public Model {
   BlockHandle work_block() const { return work_; }
   // Global node of each entry of mesh_block() (owned free nodes, ascending).
   const std::vector<int>& mesh_block_nodes() const { return mesh_global_; }
+  // Bytes this rank sends per rhs evaluation: the fluid's exchanges, the positions and the
+  // velocities (3 doubles per ghost each), the broadcast of (q, v) (rank 0) and its part of
+  // the reduction of the wall pressures (one value per load node).
+  long halo_bytes_per_rhs() const;
 
  private:
   // (q, v) of rank 0 on every rank (ys_), then steps 0-2: x_, v_ on the local fluid nodes.

@@ -129,9 +129,10 @@ TEST(MpiCoupled, RhsOfADeformedMovingStateIsTheSerialOne) {
   p.serial->rhs(0.0, p.ys, fs);
   p.dist.rhs(0.0, p.yd, fd);
   const Diff d = compare(p.dist, fd, *p.serial, fs);
+  const long bytes = p.dist.halo_bytes_per_rhs(), all = p.comm.sum(bytes);
   if (p.comm.rank() == 0)
-    std::printf("[mpi] %d ranks, coupled rhs: fluid %.3g, mesh %.3g, structure %.3g, W_e %.3g\n", p.comm.size(),
-                d.fluid, d.mesh, d.structure, d.work);
+    std::printf("[mpi] %d ranks, coupled rhs: fluid %.3g, mesh %.3g, structure %.3g, W_e %.3g; sent per rhs: "
+                "%ld bytes on rank 0, %ld in all\n", p.comm.size(), d.fluid, d.mesh, d.structure, d.work, bytes, all);
   EXPECT_LE(d.fluid, 1e-13);
   EXPECT_LE(d.mesh, 1e-13);
   EXPECT_LE(d.structure, 1e-13);
