@@ -442,6 +442,9 @@ class Monitored final : public Model {
 
   double t_accepted = 0.0;  // last output time reached (for the Interrupted message)
 
+  // Forwarded too: without it the integrator would take a distributed model's state for a
+  // serial one on each rank (local error norms, ranks stepping apart).
+  std::optional<StateDistribution> distribution() const override { return m_.distribution(); }
   const StateLayout& layout() const override { return m_.layout(); }
   void initial_state(std::span<double> y0) const override { m_.initial_state(y0); }
   void rhs(double t, std::span<const double> y, std::span<double> f) override {

@@ -96,7 +96,9 @@ if any(o.startswith("--euler_steady.") for o in overrides):
 # on every rank with one line, and nothing is written.
 # Its history columns are energies of order 1e-4 J and deflections of 1e-5 m: compared relative
 # to each column's largest |value| (1e-11: 12 printed digits), not to max(|x|, 1) as above, and
-# its summary values relative to themselves (1e-12, 17 digits).
+# its summary values relative to themselves (1e-12, 17 digits), but the work W_e and E_tot - W_e
+# relative to E_tot: W_e is the integral of the load power, whose round-off scales with the
+# energy exchanged, not with the (small, cancelling) net work.
 if os.path.basename(case).startswith("coupled"):
     rows = [[[float(v) for v in l.split(",")] for l in open(os.path.join(d, "history.csv")) if l[0].isdigit() or l[0] == "-"]
             for d in (ser, par)]
@@ -111,7 +113,10 @@ if os.path.basename(case).startswith("coupled"):
         if worst > 1e-11:
             failures.append(f"coupled history.csv: worst column-relative difference {worst:.3g} > 1e-11")
     for k, v in s.items():
-        if isinstance(v, float) and k in p and abs(v - p[k]) > 1e-12 * abs(v):
+        if not isinstance(v, float) or k not in p:
+            continue
+        scale = max(abs(v), abs(s.get("E_tot", 0.0))) if k in ("W_e", "E_tot_minus_W_e") else abs(v)
+        if abs(v - p[k]) > 1e-12 * scale:
             failures.append(f"coupled summary.json {k}: {v!r} serial, {p[k]!r} with {nranks} ranks")
     for extra in (["--integrator.method=imex", "--integrator.table=ARKODE_ARK436L2SA_DIRK_6_3_4"],
                   ["--coupled.start=steady"]):
