@@ -68,7 +68,7 @@ if(DELA_MPI)
                COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_restart.py $<TARGET_FILE:dela>
                        ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/coupled_panel_euler.cfg
                        ${CMAKE_BINARY_DIR}/tests/mpi_coupled_restart_np${np} --run.output_dt=0.01
-                       --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=1e-4
+                       --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=2e-4
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       set_tests_properties(mpi_coupled_run_np${np} mpi_coupled_adaptive_np${np} mpi_coupled_restart_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
       # Per-rank checkpoints: a restart on N ranks equals the uninterrupted N-rank run (bit for
