@@ -48,6 +48,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "coupled/coupled_steps.hpp"
 #include "coupled/surface_map.hpp"
 #include "euler/euler_model.hpp"
 #include "fem/spring_mesh.hpp"
@@ -63,6 +64,17 @@ struct CoupledSetup {
   std::array<double, 2> side_pressure{0.0, 0.0};        // [Pa] upper, lower side without fluid
   fem::SpringMeshOptions spring;
 };
+
+// omega_max [rad/s] of the linear structure (power iteration on M^-1 K0; coupled_split.cpp).
+double highest_frequency(const plate::PlateStructure& s);
+
+// The free dofs of u_z at the case's probe and point nodes (-1: not given or not free).
+inline UzProbes uz_probes(const CoupledSetup& c) {
+  UzProbes p;
+  if (c.dynamics.probe_node >= 0) p.probe_dof = c.structure->free_index(c.dynamics.probe_node, 2);
+  if (c.dynamics.point_node >= 0) p.point_dof = c.structure->free_index(c.dynamics.point_node, 2);
+  return p;
+}
 
 class CoupledModel : public Model {
  public:
@@ -93,6 +105,7 @@ class CoupledModel : public Model {
   const plate::PlateDynamics& structure() const { return *dyn_; }
   const SurfaceMap& surface_map() const { return *map_; }
   const fem::SpringMesh& springs() const { return *springs_; }
+  const CoupledSetup& setup() const { return setup_; }
   BlockHandle fluid_range() const { return fluid_range_; }
   BlockHandle structure_range() const { return structure_range_; }
   BlockHandle mesh_block() const { return mesh_; }
@@ -161,8 +174,7 @@ class CoupledModel : public Model {
   std::unique_ptr<fem::SpringMesh> springs_;
   std::vector<int> wall_of_prescribed_;  // per prescribed node: index in wall_nodes(), -1 fixed
   std::vector<int> mapped_faces_;        // fluid faces of the mapped wall groups
-  int probe_dof_ = -1;                   // free dof of u_z at the plate's probe node
-  int point_dof_ = -1;                   // free dof of u_z at the plate's point node
+  UzProbes probes_;                      // free dofs of u_z at the plate's probe and point nodes
   StateLayout layout_;
   BlockHandle fluid_range_, structure_range_, mesh_, work_;
   mutable std::vector<double> x_, v_, vp_, p_, W_;
