@@ -10,26 +10,11 @@
 #include <unistd.h>
 
 #include "coupled/wing_section.hpp"
+#include "euler/euler_config.hpp"
 
 namespace dela::coupled {
 
 namespace {
-
-// A case-relative path, else repository-relative (input/..., validation/...).
-std::filesystem::path resolve(const Config& c, const std::string& file) {
-  std::filesystem::path p = file;
-  if (!p.is_relative()) return p;
-  const auto a = c.raw().directory() / p;
-  if (std::filesystem::exists(a)) return a;
-  const auto b = std::filesystem::path(DELA_SOURCE_DIR) / p;
-  return std::filesystem::exists(b) ? b : a;
-}
-
-// The folder the Euler model caches gmsh meshes in (euler_config.cpp uses the same rule).
-std::filesystem::path cache_dir() {
-  if (const char* e = std::getenv("DELA_MESH_CACHE")) return e;
-  return std::filesystem::temp_directory_path() / "dela_mesh_cache";
-}
 
 std::string list(const std::vector<double>& v) {
   std::ostringstream o;
@@ -54,7 +39,7 @@ std::filesystem::path write_geo(const Config& c, const WingOptions& o, const Win
   const std::string t = text.str();
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016zx", std::hash<std::string>{}(t));
-  const auto dir = cache_dir();
+  const auto dir = euler::mesh_cache_dir();
   std::filesystem::create_directories(dir);
   const auto geo = dir / (std::string("coupled_wing_") + hash + ".geo");
   if (std::filesystem::exists(geo)) return geo;
@@ -100,7 +85,7 @@ Config build_wing_case(const Config& c, WingBuild* info) {
   } else {
     if (o.section_file.empty()) c.fail("coupled_wing.section_file", "required for section = points (a point file)");
     try {
-      s = point_file_section(resolve(c, o.section_file), o.stations);
+      s = point_file_section(euler::resolve_case_path(c, o.section_file), o.stations);
     } catch (const std::invalid_argument& e) {
       c.fail("coupled_wing.section_file", e.what());
     }

@@ -120,24 +120,6 @@ struct BoundaryOptions {
   }
 };
 
-std::filesystem::path resolve(const Config& c, const std::string& file) {
-  std::filesystem::path p = file;
-  if (p.is_relative()) {
-    // Relative to the case file's folder, else to the repository root (input/NAME.geo).
-    const auto a = c.raw().directory() / p;
-    if (std::filesystem::exists(a)) return a;
-    const auto b = std::filesystem::path(DELA_SOURCE_DIR) / p;
-    if (std::filesystem::exists(b)) return b;
-    return a;
-  }
-  return p;
-}
-
-std::filesystem::path mesh_cache_dir() {
-  if (const char* e = std::getenv("DELA_MESH_CACHE")) return e;
-  return std::filesystem::temp_directory_path() / "dela_mesh_cache";
-}
-
 std::map<std::string, double> geo_numbers(const Config& c, const MeshOptions& o) {
   std::map<std::string, double> n;
   if (o.h > 0) n["h"] = o.h;
@@ -167,7 +149,7 @@ std::vector<double> values_of(const Config& c, const std::string& key, const std
 
 std::filesystem::path mesh_file(const Config& c, const MeshOptions& o) {
   if (o.file.empty()) return {};
-  const auto file = resolve(c, o.file);
+  const auto file = resolve_case_path(c, o.file);
   if (!std::filesystem::exists(file)) c.fail("euler_mesh.file", "mesh file '" + file.string() + "' not found");
   if (file.extension() == ".msh") return file;
   if (file.extension() != ".geo") c.fail("euler_mesh.file", "expected a gmsh .geo or .msh file, got '" + file.string() + "'");
@@ -213,6 +195,24 @@ fem::SimplexMesh load_mesh(const Config& c, const MeshOptions& o) {
 }
 
 }  // namespace
+
+std::filesystem::path resolve_case_path(const Config& c, const std::string& file) {
+  std::filesystem::path p = file;
+  if (p.is_relative()) {
+    // Relative to the case file's folder, else to the repository root (input/NAME.geo).
+    const auto a = c.raw().directory() / p;
+    if (std::filesystem::exists(a)) return a;
+    const auto b = std::filesystem::path(DELA_SOURCE_DIR) / p;
+    if (std::filesystem::exists(b)) return b;
+    return a;
+  }
+  return p;
+}
+
+std::filesystem::path mesh_cache_dir() {
+  if (const char* e = std::getenv("DELA_MESH_CACHE")) return e;
+  return std::filesystem::temp_directory_path() / "dela_mesh_cache";
+}
 
 std::filesystem::path euler_mesh_file(const Config& c) { return mesh_file(c, read_options<MeshOptions>(c)); }
 

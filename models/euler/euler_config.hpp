@@ -17,5 +17,10 @@ std::unique_ptr<EulerModel> make_euler_model(const Config& c);
 EulerSetup make_euler_setup(const Config& c);
 // The mesh file the case uses (the generated .msh for a .geo; empty for a box mesh).
 std::filesystem::path euler_mesh_file(const Config& c);
+// A path of the case: relative to the case file's folder, else to the repository root
+// (input/NAME.geo), else (neither exists) the case-relative one, for the error message.
+std::filesystem::path resolve_case_path(const Config& c, const std::string& file);
+// The folder gmsh meshes are cached in: $DELA_MESH_CACHE, else <tmp>/dela_mesh_cache.
+std::filesystem::path mesh_cache_dir();
 
 }  // namespace dela::euler

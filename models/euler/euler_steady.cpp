@@ -26,6 +26,7 @@
 #include "euler/euler_output.hpp"
 #include "euler/gas.hpp"
 #include "euler/residual_smoothing.hpp"
+#include "fem/p1_geometry.hpp"
 
 namespace dela::euler {
 
@@ -86,30 +87,21 @@ class LocalTimeStepping final : public Model {
   std::vector<double> dt_, irs_work_, nhat_;
 };
 
-// Unit normal per dof of the faces whose condition is `symmetry` (zero elsewhere); the face
-// normals are summed with one sign (largest component positive), as for a plane.
+// Unit normal per dof of the faces whose condition is `symmetry` (zero elsewhere): the sum of
+// their outward face normals (fem::face_normals), which on a plane all point one way. The
+// projection n n^T does not depend on the sign.
 std::vector<double> symmetry_normals(const EulerModel& m) {
   const auto& mesh = m.mesh();
   const int d = m.dim();
+  std::vector<double> nf;
+  fem::face_normals(mesh, m.graph(), mesh.x, nf);
   std::vector<double> n(std::size_t(m.graph().num_dofs * d), 0.0);
   for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
     const auto it = m.setup().boundary.find(mesh.groups[std::size_t(mesh.face_group[f])]);
     if (it == m.setup().boundary.end() || it->second != "symmetry") continue;
     const int* fn = mesh.face(f);
-    double a[3] = {0, 0, 0}, b[3] = {0, 0, 0}, nf[3] = {0, 0, 0};
-    for (int r = 0; r < d; ++r) a[r] = mesh.x[std::size_t(fn[1] * d + r)] - mesh.x[std::size_t(fn[0] * d + r)];
-    if (d == 3)
-      for (int r = 0; r < 3; ++r) b[r] = mesh.x[std::size_t(fn[2] * 3 + r)] - mesh.x[std::size_t(fn[0] * 3 + r)];
-    if (d == 2)
-      nf[0] = a[1], nf[1] = -a[0];
-    else
-      nf[0] = a[1] * b[2] - a[2] * b[1], nf[1] = a[2] * b[0] - a[0] * b[2], nf[2] = a[0] * b[1] - a[1] * b[0];
-    int big = 0;
-    for (int r = 1; r < d; ++r)
-      if (std::abs(nf[r]) > std::abs(nf[big])) big = r;
-    const double sg = nf[big] < 0 ? -1.0 : 1.0;
     for (int k = 0; k < d; ++k)
-      for (int r = 0; r < d; ++r) n[std::size_t(mesh.dof[std::size_t(fn[k])] * d + r)] += sg * nf[r];
+      for (int r = 0; r < d; ++r) n[std::size_t(mesh.dof[std::size_t(fn[k])] * d + r)] += nf[f * std::size_t(d) + std::size_t(r)];
   }
   for (std::size_t i = 0; i < std::size_t(m.graph().num_dofs); ++i) {
     double s = 0.0;
