@@ -112,6 +112,10 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
       check(ARKStepSetLSetupFrequency(mem_, 1), "ARKStepSetLSetupFrequency");
       check(ARKStepSetMaxNonlinIters(mem_, 10), "ARKStepSetMaxNonlinIters");
     }
+    if (opt_.jacobian_every > 0)
+      check(ARKStepSetJacEvalFrequency(mem_, opt_.jacobian_every), "ARKStepSetJacEvalFrequency");
+    if (opt_.predictor > 0)
+      check(ARKStepSetPredictorMethod(mem_, opt_.predictor), "ARKStepSetPredictorMethod");
     if (sys.model_jacobian) check(ARKStepSetJacFn(mem_, jac_fn), "ARKStepSetJacFn");
     if (prec_) check(ARKStepSetPreconditioner(mem_, prec_setup, prec_solve), "ARKStepSetPreconditioner");
   }

@@ -51,6 +51,15 @@ void Options::bind(B& b) {
                "ARKODE: degree of the Hermite interpolant that gives output times between steps "
                "(0: ARKODE's default, 5; degree 3 needs no extra right-hand-side evaluations)",
                Range::closed(0, 5))
+      .integer("jacobian_every", &Options::jacobian_every,
+               "dirk, imex: steps between evaluations of the model's Jacobian (Newton reuses it "
+               "in between; 0: ARKODE's default, 51, or sooner on a convergence failure)",
+               Range::at_least(0))
+      .integer("predictor", &Options::predictor,
+               "dirk, imex: initial guess of each implicit stage (ARKODE predictor: 0 the last "
+               "step's value, 1 its maximum-order interpolant, 2 variable order, 3 cutoff "
+               "order, 5 minimum correction)",
+               Range::closed(0, 5))
       .integer("max_order", &Options::max_order,
                "CVODE maximum order (0: method default, 5 BDF / 12 Adams)", Range::closed(0, 12))
       .reals("butcher_A", &Options::butcher_A, "table 'user': A, stages x stages, row-major")

@@ -30,6 +30,8 @@ struct Options {
   double cfl = 0.0;
   int max_order = 0;          // CVODE: 0 = method default
   int dense_output_degree = 0;  // ARKODE Hermite interpolant at output times (0: its default)
+  int jacobian_every = 0;       // ARKStep Newton: steps between Jacobian evaluations (0: default)
+  int predictor = 0;            // ARKStep Newton: stage predictor (ARKStepSetPredictorMethod)
   // table 'user': butcher_A, _b, _c, _d, _order, _embedded_order as given
   std::vector<double> butcher_A, butcher_b, butcher_c, butcher_d;
   int butcher_order = 1, butcher_embedded_order = 0;

@@ -76,6 +76,32 @@ TEST(ImplicitPath, KluAndDenseAgree) {
   EXPECT_GT(klu.stats.jac_evals, 0);
 }
 
+TEST(ImplicitPath, JacobianEveryAndPredictorReachTheNewtonIteration) {
+  // integrator.jacobian_every = 1 asks ARKODE for a Jacobian every step (its default reuses one
+  // for up to 51 steps); predictor = 1 starts each stage from the maximum-order interpolant.
+  // Neither may change the solution beyond the Newton tolerance: ARKODE stops Newton at a WRMS
+  // correction of 0.1 with weights 1/(rtol |y| + atol), i.e. about 3e-12 here per stage, so 100
+  // stages stay far inside 1e-9.
+  RunOptions quiet;
+  quiet.progress = false;
+  const std::vector<std::string> base = {"integrator.dt=0.05", "integrator.rtol=1e-10",
+                                         "integrator.atol=1e-12"};
+  auto with = [&](std::vector<std::string> extra) {
+    extra.insert(extra.begin(), base.begin(), base.end());
+    return run_case_text(kHeat, "t", extra, quiet);
+  };
+  const auto ref = with({});
+  const auto every = with({"integrator.jacobian_every=1"});
+  const auto pred = with({"integrator.predictor=1"});
+  ASSERT_EQ(every.stats.steps, 20);
+  EXPECT_LT(ref.stats.jac_evals, ref.stats.steps);
+  EXPECT_GE(every.stats.jac_evals, every.stats.steps);
+  for (std::size_t i = 0; i < ref.final_state.size(); ++i) {
+    EXPECT_NEAR(every.final_state[i], ref.final_state[i], 1e-9);
+    EXPECT_NEAR(pred.final_state[i], ref.final_state[i], 1e-9);
+  }
+}
+
 TEST(ImplicitPath, SpatialOrderTwoWithContinuousSource) {
   // Against the continuous exact solution the semi-discretization is second order in h.
   RunOptions quiet;
