@@ -26,6 +26,7 @@ add_library(dela_runner STATIC
   tool_report.cpp
   tool_stable_step.cpp
   tool_validate.cpp
+  tool_validate_rows.cpp
   tool_work_precision.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/register_modules.cpp)
 target_include_directories(dela_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}

@@ -16,7 +16,8 @@
 //                       [--reference "k=v;k=v"] [--reuse-reference] [--max-wall S]
 //                       [--output DIR] [--section.key=value ...]
 //   dela neutral-point CASE.cfg --parameter section.key --bracket LO,HI --history COL
-//                      [--cycles N] [--settle T] [--rel-tol R] [--max-iter N] [--output DIR]
+//                      [--cycles N] [--settle T] [--rel-tol R] [--max-iter N] [--fit extrema|pencil]
+//                      [--order N] [--output DIR]
 //                      [--section.key=value ...]
 //   dela validate [NAME|all] [--slow] [--output DIR] [--root DIR]
 //   dela regression [NAME|all] [--update] [--root DIR]
@@ -61,7 +62,8 @@ constexpr const char* kUsage =
     "       [--reference \"section.key=v;...\"] [--reuse-reference] [--max-wall SECONDS]\n"
     "       [--output DIR] [--section.key=value ...]\n"
     "  dela neutral-point CASE.cfg --parameter section.key --bracket LO,HI --history COL\n"
-    "       [--cycles N] [--settle T] [--rel-tol R] [--max-iter N] [--output DIR] [--section.key=value ...]\n"
+    "       [--cycles N] [--settle T] [--rel-tol R] [--max-iter N] [--fit extrema|pencil] [--order N]\n"
+    "       [--output DIR] [--section.key=value ...]\n"
     "  dela validate [NAME|all] [--slow] [--output DIR] [--root DIR]\n"
     "  dela regression [NAME|all] [--update] [--root DIR]\n"
     "  --no-plots (any command): draw no PNG plots; [output] plots = false does it per case\n";
@@ -359,7 +361,7 @@ int cmd_work_precision(int argc, char** argv) {
 
 int cmd_neutral_point(int argc, char** argv) {
   const Args a = parse(argc, argv, 2,
-                       {"parameter", "bracket", "history", "cycles", "settle", "rel-tol", "max-iter", "output"}, {});
+                       {"parameter", "bracket", "history", "cycles", "settle", "rel-tol", "max-iter", "fit", "order", "output"}, {});
   tools::NeutralPointSpec s;
   s.case_file = need_case(a, "neutral-point");
   if (!std::filesystem::exists(s.case_file))
@@ -384,6 +386,8 @@ int cmd_neutral_point(int argc, char** argv) {
   };
   count("cycles", s.cycles);
   count("max-iter", s.max_iter);
+  count("order", s.order);
+  if (a.flags.count("fit")) s.fit = a.flags.at("fit");
   s.settle = real_flag(a, "settle", true).value_or(0.0);
   s.rel_tol = real_flag(a, "rel-tol", false).value_or(s.rel_tol);
   s.overrides = a.overrides;

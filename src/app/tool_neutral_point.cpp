@@ -17,6 +17,21 @@
 // For an energy column (E_tot = T + U ∝ e^{2σt}(a + b cos 2ωt)) the same fit gives 2σ: its
 // sign changes at the same point. σ is in the inverse time unit of the case.
 //
+// Growth rate of the dominant mode (fit_growth_pencil, `--fit pencil`): the matrix pencil of
+// Hua & Sarkar (1990, IEEE Trans. ASSP 38, 814) on the uniformly sampled x_i = x(t_0 + iΔ),
+// i = 0..n−1, t_0 ≥ settle, modelled as x_i = Σ_k c_k z_k^i with z_k = e^{s_k Δ}:
+//   1. Hankel matrix Y_{ij} = x_{i+j}, (n − m) × (m + 1), pencil parameter m = n/2;
+//   2. its thin SVD Y = U Σ Vᵀ; V_r = the first `order` right singular vectors, (m + 1) × r;
+//   3. z_k = eigenvalues of V₁⁺ V₂ (V₁ = V_r without its last row, V₂ without its first);
+//   4. c = the least-squares solution of the Vandermonde system Σ_k c_k z_k^i = x_i;
+//   5. the dominant mode = the pole with Im s_k > 0 (an oscillation; the offset is the pole at
+//      s = 0) and the largest |c_k|; σ = Re s_k, ω = Im s_k, amplitude 2|c_k| at t_0.
+// Two modes of near frequencies beat on the tip history near a flutter boundary, so the extrema
+// fit's σ depends on its window; the pencil separates them (tests/app/test_neutral_point.cpp,
+// NeutralPoint.PencilSeparatesTwoBeatingModes). σ is then the rate of the mode that carries the
+// most amplitude over the whole window [settle, t_end], at the amplitude the run reaches there
+// (written as `amplitude` in neutral_point.csv: the statement "σ at a stated amplitude").
+//
 // Neutral point: σ(p) at both ends of [lo, hi]; while they have the same sign the end with
 // the smaller |σ| is moved outwards by the bracket's width (the lower end halved instead if
 // that would cross zero from a positive value), at most kMaxExpand times; then regula falsi
@@ -31,6 +46,9 @@
 #include <limits>
 #include <sstream>
 #include <string>
+
+#include <Eigen/Dense>
+#include <complex>
 
 #include "core/case_runner.hpp"
 #include "core/errors.hpp"
@@ -57,6 +75,9 @@ void check_spec(const NeutralPointSpec& s) {
   if (s.cycles < 1) throw InputError("command line", "--cycles", "must be a positive integer");
   if (!(s.rel_tol > 0 && s.rel_tol < 1)) throw InputError("command line", "--rel-tol", "must be in (0, 1)");
   if (s.max_iter < 1) throw InputError("command line", "--max-iter", "must be a positive integer");
+  if (s.fit != "extrema" && s.fit != "pencil")
+    throw InputError("command line", "--fit", "must be extrema or pencil, not '" + s.fit + "'");
+  if (s.order < 2) throw InputError("command line", "--order", "must be an integer >= 2");
 }
 
 class Evaluator {
@@ -87,8 +108,10 @@ class Evaluator {
       throw InputError(spec_.case_file.string(), "--history",
                        "no history column starts with '" + spec_.history + "'");
     res_.column = r.history.columns[j];
-    const GrowthFit f = fit_growth(r.history.column(0), r.history.column(j), spec_.cycles, spec_.settle);
-    row.sigma = f.sigma, row.omega = f.omega, row.amplitudes = f.amplitudes;
+    const GrowthFit f =
+        spec_.fit == "pencil" ? fit_growth_pencil(r.history.column(0), r.history.column(j), spec_.settle, spec_.order)
+                              : fit_growth(r.history.column(0), r.history.column(j), spec_.cycles, spec_.settle);
+    row.sigma = f.sigma, row.omega = f.omega, row.amplitudes = f.amplitudes, row.amplitude = f.amplitude;
     row.t_first = f.t_first, row.t_last = f.t_last;
     row.status = f.amplitudes < 2 ? "too few extrema" : (r.failed ? "solver failure: " + r.failure : "ok");
     log_.done(res_.rows.size(), name + ": sigma " + fmt(row.sigma, 6) + " (" + std::to_string(f.amplitudes) +
@@ -128,14 +151,18 @@ bool bracket(const NeutralPointSpec& s, Evaluator& ev, double& lo, double& slo, 
 void write_outputs(const NeutralPointSpec& s, const NeutralPointResult& res) {
   std::ostringstream csv;
   csv << "# dela neutral-point " << s.case_file.string() << " --parameter " << s.parameter << "\n"
-      << "# sigma: least-squares slope of ln(half peak-to-peak amplitude) of '" << res.column
-      << "' against time over the last " << s.cycles << " cycles after t = " << fmt(s.settle) << "\n"
+      << (s.fit == "pencil"
+              ? "# sigma: real part of the dominant pole of a matrix pencil of order " + std::to_string(s.order) +
+                    " on '" + res.column + "' after t = " + fmt(s.settle) + "\n"
+              : "# sigma: least-squares slope of ln(half peak-to-peak amplitude) of '" + res.column +
+                    "' against time over the last " + std::to_string(s.cycles) + " cycles after t = " +
+                    fmt(s.settle) + "\n")
       << "# root " << fmt(res.root, 10) << " (" << res.status << "), final bracket [" << fmt(res.lo, 10)
       << ", " << fmt(res.hi, 10) << "]\n"
-      << "value,sigma,omega,amplitudes,t_first,t_last,t_reached,status\n";
+      << "value,sigma,omega,amplitudes,amplitude,t_first,t_last,t_reached,status\n";
   for (const auto& r : res.rows)
     csv << fmt(r.value, 12) << "," << fmt(r.sigma, 10) << "," << fmt(r.omega, 10) << "," << r.amplitudes
-        << "," << fmt(r.t_first, 8) << "," << fmt(r.t_last, 8) << "," << fmt(r.t_reached, 8) << ",\""
+        << "," << fmt(r.amplitude, 6) << "," << fmt(r.t_first, 8) << "," << fmt(r.t_last, 8) << "," << fmt(r.t_reached, 8) << ",\""
         << r.status << "\"\n";
   write_file_atomic(s.output_dir / "neutral_point.csv", csv.str());
   PlotSpec p;
@@ -202,7 +229,49 @@ GrowthFit fit_growth(const std::vector<double>& t, const std::vector<double>& x,
   for (std::size_t k = b; k < ta.size(); ++k) stt += (ta[k] - mt) * (ta[k] - mt), stl += (ta[k] - mt) * (la[k] - ml);
   f.sigma = stl / stt;
   f.t_first = ta[b], f.t_last = ta.back();
+  f.amplitude = std::exp(la[b]);
   f.omega = M_PI * static_cast<double>(keep - 1) / (f.t_last - f.t_first);
+  return f;
+}
+
+GrowthFit fit_growth_pencil(const std::vector<double>& t, const std::vector<double>& x, double settle, int order) {
+  GrowthFit f;
+  f.sigma = f.omega = f.t_first = f.t_last = f.amplitude = kNaN;
+  std::size_t i0 = 0;
+  while (i0 < t.size() && t[i0] < settle) ++i0;
+  const std::size_t n = std::min(t.size(), x.size()) - std::min(i0, std::min(t.size(), x.size()));
+  const std::size_t m = n / 2;
+  if (n < 4 || m < static_cast<std::size_t>(order) + 1) return f;
+  const double dt = (t[i0 + n - 1] - t[i0]) / static_cast<double>(n - 1);
+  for (std::size_t i = 1; i < n; ++i)  // the pencil needs one sampling step
+    if (std::abs(t[i0 + i] - t[i0 + i - 1] - dt) > 1e-3 * dt)
+      throw InputError("history", "t", "pencil fit: the history is not uniformly sampled near t = " + fmt(t[i0 + i]));
+  const auto ni = static_cast<Eigen::Index>(n), mi = static_cast<Eigen::Index>(m);
+  const Eigen::Index r = order;
+  Eigen::MatrixXd y(ni - mi, mi + 1);
+  for (Eigen::Index i = 0; i < ni - mi; ++i)
+    for (Eigen::Index j = 0; j <= mi; ++j) y(i, j) = x[i0 + static_cast<std::size_t>(i + j)];
+  const Eigen::BDCSVD<Eigen::MatrixXd> svd(y, Eigen::ComputeThinV);
+  const Eigen::MatrixXd v = svd.matrixV().leftCols(r);
+  const Eigen::MatrixXd zmat = v.topRows(mi).completeOrthogonalDecomposition().solve(v.bottomRows(mi));
+  const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(zmat, false).eigenvalues();
+  Eigen::MatrixXcd vander(ni, r);
+  for (Eigen::Index k = 0; k < r; ++k) {
+    std::complex<double> p = 1.0;
+    for (Eigen::Index i = 0; i < ni; ++i) vander(i, k) = p, p *= z(k);
+  }
+  Eigen::VectorXcd xs(ni);
+  for (Eigen::Index i = 0; i < ni; ++i) xs(i) = x[i0 + static_cast<std::size_t>(i)];
+  const Eigen::VectorXcd c = vander.colPivHouseholderQr().solve(xs);
+  double best = -1;
+  for (Eigen::Index k = 0; k < r; ++k) {
+    const std::complex<double> sk = std::log(z(k)) / dt;
+    if (!(sk.imag() > 0) || std::abs(c(k)) <= best) continue;
+    best = std::abs(c(k));
+    f.sigma = sk.real(), f.omega = sk.imag(), f.amplitude = 2 * best;
+  }
+  f.t_first = t[i0], f.t_last = t[i0 + n - 1];
+  f.amplitudes = std::isfinite(f.omega) ? static_cast<int>(f.omega * (f.t_last - f.t_first) / M_PI) : 0;
   return f;
 }
 

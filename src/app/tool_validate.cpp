@@ -19,6 +19,7 @@
 #include "git_revision.hpp"
 #include "tool_common.hpp"
 #include "tool_report.hpp"
+#include "tool_validate_rows.hpp"
 #include "tools.hpp"
 
 namespace dela::tools {
@@ -108,6 +109,7 @@ std::vector<Row> read_reference(const std::filesystem::path& file) {
     }
     if (x.tolerance_type != "rel" && x.tolerance_type != "abs")
       throw InputError(where, "tolerance_type", "must be rel or abs");
+    (void)rows::parse(x.quantity, x.overrides, where);  // the row kind's form (tool_validate_rows.hpp)
     out.push_back(x);
   }
   return out;
@@ -129,29 +131,49 @@ std::vector<std::pair<std::string, std::string>> read_figure_runs(const std::fil
   return out;
 }
 
-// Runs every distinct (case, overrides) of the rows and of figure_runs.csv, in parallel, into
-// out/runs/<k>; fills c.runs and each row's run index.
-std::vector<CaseResult> run_all(CaseReport& c) {
+// The runs behind the rows: every distinct (case, overrides) of the rows (both runs of a ratio
+// row) and of figure_runs.csv, run in parallel into out/runs/<k>; a neutral_point row's search
+// runs after them, one run at a time, into out/runs/<k>/ (its runs in out/runs/<k>/runs/).
+struct RowRuns {
+  std::vector<CaseResult> results;
+  std::vector<std::size_t> second;                // per row: run B of a ratio row (npos: none)
+  std::vector<NeutralPointResult> searches;       // per row (empty rows for the others)
+};
+
+RowRuns run_all(CaseReport& c) {
+  constexpr std::size_t npos = static_cast<std::size_t>(-1);
   std::map<std::string, std::size_t> index;
-  auto add = [&](const std::string& file, const std::string& overrides) {
-    const std::string key = file + "|" + overrides;
-    if (!index.count(key)) index[key] = c.runs.size(), c.runs.push_back({file, overrides, ""});
+  std::vector<bool> search(0);
+  auto add = [&](const std::string& file, const std::string& overrides, bool is_search) {
+    const std::string key = file + "|" + overrides + (is_search ? "|search" : "");
+    if (!index.count(key)) index[key] = c.runs.size(), c.runs.push_back({file, overrides, ""}), search.push_back(is_search);
     return index[key];
   };
-  for (auto& r : c.rows) r.run = add(r.case_file, r.overrides);
+  RowRuns rr;
+  rr.second.assign(c.rows.size(), npos);
+  rr.searches.resize(c.rows.size());
+  std::vector<rows::RowSpec> specs;
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    Row& r = c.rows[i];
+    specs.push_back(rows::parse(r.quantity, r.overrides, r.case_file));
+    const auto& sp = specs.back();
+    r.run = add(r.case_file, sp.neutral ? r.overrides : rows::join(sp.a), sp.neutral);
+    if (sp.ratio) rr.second[i] = add(r.case_file, rows::join(sp.b), false);
+  }
   const std::size_t row_runs = c.runs.size();  // the runs after these only feed figures
-  for (const auto& [file, overrides] : read_figure_runs(c.dir / "figure_runs.csv")) add(file, overrides);
-  std::vector<CaseResult> results(c.runs.size());
+  for (const auto& [file, overrides] : read_figure_runs(c.dir / "figure_runs.csv")) add(file, overrides, false);
+  rr.results.resize(c.runs.size());
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
   parallel_for(c.runs.size(), [&](std::size_t k) {
+    if (search[k]) return;
     RunOptions o;
     o.progress = false;
     o.output_dir = c.out / "runs" / std::to_string(k);
     const PlotSuppressor no_run_plots(k >= row_runs);  // figure runs: data, not pictures
     try {
-      results[k] = run_case(c.dir / c.runs[k].case_file, split_list(c.runs[k].overrides, ';'), o);
-      if (results[k].failed) c.runs[k].error = "run failed: " + results[k].failure;
+      rr.results[k] = run_case(c.dir / c.runs[k].case_file, split_list(c.runs[k].overrides, ';'), o);
+      if (rr.results[k].failed) c.runs[k].error = "run failed: " + rr.results[k].failure;
     } catch (const std::exception& e) {
       c.runs[k].error = e.what();
     }
@@ -159,17 +181,45 @@ std::vector<CaseResult> run_all(CaseReport& c) {
     std::fprintf(stderr, "[dela] validate %s: %zu/%zu runs done\n", c.name.c_str(), ++done,
                  c.runs.size());
   });
-  return results;
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    if (!specs[i].neutral) continue;
+    const std::size_t k = c.rows[i].run;
+    if (!rr.searches[i].rows.empty() || !c.runs[k].error.empty()) continue;
+    NeutralPointSpec s = specs[i].search;
+    s.case_file = c.dir / c.rows[i].case_file;
+    s.output_dir = c.out / "runs" / std::to_string(k);
+    try {
+      rr.searches[i] = neutral_point(s);
+      if (!std::isfinite(rr.searches[i].root)) c.runs[k].error = "neutral-point: " + rr.searches[i].status;
+    } catch (const std::exception& e) {
+      c.runs[k].error = e.what();
+    }
+    for (std::size_t j = i + 1; j < c.rows.size(); ++j)  // the same search for another row
+      if (c.rows[j].run == k) rr.searches[j] = rr.searches[i];
+  }
+  return rr;
 }
 
 // Computed value, error, ratio and verdict of every row.
-void judge(CaseReport& c, const std::vector<CaseResult>& results) {
-  for (Row& r : c.rows) {
+void judge(CaseReport& c, const RowRuns& rr) {
+  for (std::size_t i = 0; i < c.rows.size(); ++i) {
+    Row& r = c.rows[i];
     r.computed = std::numeric_limits<double>::quiet_NaN();
-    const CaseResult& res = results[r.run];
-    if (!c.runs[r.run].error.empty()) r.why = c.runs[r.run].error;
-    else if (auto it = res.summary.find(r.quantity); it != res.summary.end()) r.computed = it->second;
-    else r.why = "the run produced no '" + r.quantity + "'";
+    const rows::RowSpec sp = rows::parse(r.quantity, r.overrides, r.case_file);
+    const std::string& err = c.runs[r.run].error;
+    if (sp.neutral) {
+      if (!err.empty()) r.why = err;
+      else r.computed = rr.searches[i].root;
+    } else {
+      // A history quantity is judged on the history a failed run wrote, if it reaches T.
+      r.computed = rows::value(sp.q, rr.results[r.run], err, r.why);
+      if (sp.ratio) {
+        std::string why_b;
+        const double b = rows::value(sp.q, rr.results[rr.second[i]], c.runs[rr.second[i]].error, why_b);
+        if (!why_b.empty()) r.why += (r.why.empty() ? "" : "; ") + std::string("run B: ") + why_b;
+        r.computed = r.computed / b;
+      }
+    }
     r.error = r.tolerance_type == "rel" ? std::abs(r.computed - r.published) / std::abs(r.published)
                                         : std::abs(r.computed - r.published);
     // An exact row (tolerance 0, e.g. a flag) that hits has ratio 0, one that misses infinity.
@@ -221,8 +271,8 @@ CaseReport validate_one(const std::filesystem::path& dir, const std::filesystem:
   c.dir = dir;
   c.out = out;
   c.rows = read_reference(dir / "reference.csv");
-  const auto results = run_all(c);
-  judge(c, results);
+  const RowRuns rr = run_all(c);
+  judge(c, rr);
   std::filesystem::create_directories(out);
   report::write_tables(c);
   report::draw_figures(c, dir.parent_path());

@@ -245,17 +245,22 @@ struct NeutralPointSpec {
   double rel_tol = 1e-3;     // on the parameter
   double sigma_tol = 0;      // |sigma| at which a point counts as the root (0: off)
   int max_iter = 12;         // regula-falsi runs after the bracket
+  std::string fit = "extrema";  // growth-rate measure: extrema (fit_growth) or pencil (fit_growth_pencil)
+  int order = 8;             // pencil: number of poles
   std::vector<std::string> overrides;
   std::filesystem::path output_dir;  // empty: nothing written (no run folders either)
 };
 struct GrowthFit {
   double sigma = 0, omega = 0;   // growth rate and angular frequency (NaN: too few extrema)
-  int amplitudes = 0;            // half-cycle amplitudes used
+  int amplitudes = 0;            // half-cycle amplitudes used (pencil: half cycles in the window)
   double t_first = 0, t_last = 0;
+  double amplitude = 0;          // the amplitude at t_first (pencil: of the dominant mode)
 };
 GrowthFit fit_growth(const std::vector<double>& t, const std::vector<double>& x, int cycles, double settle);
+// The dominant oscillatory mode of x(t) after `settle` by the matrix pencil (tool_neutral_point.cpp).
+GrowthFit fit_growth_pencil(const std::vector<double>& t, const std::vector<double>& x, double settle, int order);
 struct NeutralPointRow {
-  double value = 0, sigma = 0, omega = 0, t_first = 0, t_last = 0, t_reached = 0;
+  double value = 0, sigma = 0, omega = 0, t_first = 0, t_last = 0, t_reached = 0, amplitude = 0;
   int amplitudes = 0;
   bool failed = false;
   std::string status;

@@ -19,6 +19,7 @@
 #include <complex>
 #include <filesystem>
 
+#include "core/errors.hpp"
 #include "tools.hpp"
 
 namespace {
@@ -77,6 +78,49 @@ TEST(NeutralPoint, FitPassesOverTheWigglesOfAHigherMode) {
   // ln(1.04) / (2 half-periods) ~ 1.3 1/s on this 0.06 s window.
   EXPECT_NEAR(f.sigma, sigma, 1.5);
   EXPECT_NEAR(f.omega, w, 0.05 * w);
+}
+
+TEST(NeutralPoint, PencilSeparatesTwoBeatingModes) {
+  // The M6 tip history near the density fit's root (session 9): two modes of near frequencies
+  // beat, so the extrema fit's slope depends on its window. An offset, a dominant mode and a 70 %
+  // mode at 1.2x its frequency decaying twice as fast, sampled at 5e-4 s as the M6 history.
+  const double sigma = -1.3, w = 170.0;
+  std::vector<double> t, x;
+  for (int i = 0; i <= 400; ++i) {
+    t.push_back(i * 5e-4);
+    const double ti = t.back();
+    x.push_back(0.3 + std::exp(sigma * ti) * std::cos(w * ti + 0.4) + 0.7 * std::exp(2 * sigma * ti) * std::cos(1.2 * w * ti));
+  }
+  const GrowthFit p = fit_growth_pencil(t, x, 0.03, 8);
+  EXPECT_NEAR(p.sigma, sigma, 1e-6);
+  EXPECT_NEAR(p.omega, w, 1e-6);
+  EXPECT_NEAR(p.amplitude, 2 * 0.5 * std::exp(sigma * 0.03), 1e-6);  // 2|c| of the cos's e^{+i w t} half
+  EXPECT_DOUBLE_EQ(p.t_first, 0.03);
+  // The extrema fit over the last two cycles is off by more than the rate itself here: the
+  // reason for the pencil.
+  const GrowthFit e = fit_growth(t, x, 2, 0.03);
+  EXPECT_GT(std::abs(e.sigma - sigma), 1.0) << e.sigma;
+  // A sampling that is not uniform is refused, not fitted.
+  t[200] += 1e-4;
+  EXPECT_THROW((void)fit_growth_pencil(t, x, 0.03, 8), dela::InputError);
+}
+
+TEST(NeutralPoint, PencilFindsTheOnsetFromBelowTheCoalescence) {
+  // From [270, 290]: at 270 both roots of the strip decay at -g/2 and beat, which the extrema
+  // fit gets wrong (-1.56 against -2.60, README.md); the pencil gets the rate of the least
+  // stable root at every run and the same root.
+  NeutralPointSpec s;
+  s.case_file = kCase;
+  s.parameter = "modal_vk.lambda";
+  s.lo = 270, s.hi = 290;
+  s.history = "W";
+  s.settle = 1.5;
+  s.rel_tol = 1e-6;
+  s.fit = "pencil";
+  const NeutralPointResult r = neutral_point(s);
+  ASSERT_TRUE(std::isfinite(r.root)) << r.status;
+  for (const auto& row : r.rows) EXPECT_NEAR(row.sigma, sigma_exact(row.value, 0.1), 1e-3) << row.value;
+  EXPECT_NEAR(r.root, lambda_flutter(0.1), 1e-3);
 }
 
 TEST(NeutralPoint, FindsTheClosedFormFlutterOnsetOfTheDampedTwoModeStrip) {

@@ -5,9 +5,12 @@ deflection at the leading edge (probe_uz, plate_fe.probe = tip_leading) and trai
 (point_uz, coupled.point = tip_trailing), E_tot, W_e and E_tot - W_e against
 tau = omega t / 2 pi, one PNG per figure.
 
-usage: plot_figures.py RUNS_DIR FIGURE OMEGA [TITLE]
+usage: plot_figures.py RUNS_DIR FIGURE OMEGA [TITLE [OUTPUT.png]]
   RUNS_DIR/<structure>/history.csv are the runs of run_figures.sh; OMEGA [rad/s] is the frequency
-  that makes tau (the paper's omega_1T; README.md says which mode it is). Writes RUNS_DIR/FIGURE.png.
+  that makes tau (the paper's omega_1T; README.md says which mode it is). Writes OUTPUT.png
+  (default RUNS_DIR/FIGURE.png). Fig. 14 and Fig. 15 of the paper show linear and corotational;
+  Figs. 21-22 add von Karman: all three are drawn in every figure. A run that stopped early (an
+  inverted cell after explosive flutter) ends where its history ends; the legend says so.
 """
 import csv
 import math
@@ -35,6 +38,12 @@ def read(path):
     return cols
 
 
+def failed(run):
+    """True if the run's run_info.json records a solver failure (exit 2)."""
+    info = os.path.join(run, "run_info.json")
+    return os.path.exists(info) and '"status": "failed"' in open(info).read()
+
+
 def main():
     if len(sys.argv) < 4:
         sys.exit(__doc__)
@@ -47,16 +56,20 @@ def main():
             continue
         h = read(path)
         tau = [omega * t / (2 * math.pi) for t in h["t"]]
-        for ax, (key, label) in zip(axes, PANELS):
-            ax.plot(tau, h[key], label=s)
-            ax.set_ylabel(label)
+        label = s
+        if not os.path.exists(os.path.join(runs, s, "summary.json")) or failed(os.path.join(runs, s)):
+            label += " (stopped at t = %.4g s)" % h["t"][-1]
+        for ax, (key, ylabel) in zip(axes, PANELS):
+            ax.plot(tau, h[key], label=label)
+            ax.set_ylabel(ylabel)
     axes[0].legend()
     axes[0].set_title(title)
     axes[-1].set_xlabel("tau = omega t / 2 pi")
     for ax in axes:
         ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(runs, figure + ".png"), dpi=110)
+    out = sys.argv[5] if len(sys.argv) > 5 else os.path.join(runs, figure + ".png")
+    fig.savefig(out, dpi=110)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,82 @@
+// The row kinds of reference.csv (src/app/tool_validate_rows.hpp): their parsing, the refusal of
+// bad forms, and their values on a run whose history is known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/errors.hpp"
+#include "tool_validate_rows.hpp"
+
+namespace {
+
+using namespace dela::tools::rows;
+
+// A run whose history is x = 0.5 + e^{2t} sin(40 t) (t = 0..1 by 1e-3) and E = 3 + t^2.
+dela::CaseResult run() {
+  dela::CaseResult r;
+  r.history.columns = {"t [s]", "point_uz [m]", "E_tot [J]", "E_tot - W_e [J]"};
+  for (int i = 0; i <= 1000; ++i) {
+    const double t = i * 1e-3;
+    r.history.add_row({t, 0.5 + std::exp(2 * t) * std::sin(40 * t), 3 + t * t, 0});
+  }
+  r.summary["sigma"] = 1.5;
+  return r;
+}
+
+TEST(ValidateRows, ParsesEveryKind) {
+  const RowSpec s = parse("sigma", "a.b=1;c.d=2", "w");
+  EXPECT_FALSE(s.ratio || s.neutral);
+  EXPECT_EQ(s.q.kind, Kind::summary);
+  EXPECT_EQ(join(s.a), "a.b=1;c.d=2");
+  const RowSpec r = parse("ratio:max_abs:point_uz:0.058", "x.s=corotational; run.t_end=0.06 | x.s=linear;run.t_end=0.06", "w");
+  EXPECT_TRUE(r.ratio);
+  EXPECT_EQ(r.q.kind, Kind::max_abs);
+  EXPECT_EQ(r.q.key, "point_uz");
+  EXPECT_DOUBLE_EQ(r.q.t, 0.058);
+  EXPECT_EQ(join(r.a), "x.s=corotational;run.t_end=0.06");
+  EXPECT_EQ(join(r.b), "x.s=linear;run.t_end=0.06");
+  const RowSpec n = parse("neutral_point",
+                          "neutral.parameter=w.h; neutral.bracket=0.02:0.03; neutral.history=point_uz;"
+                          "neutral.fit=pencil; neutral.settle=0.03; neutral.max_iter=6; c.rho=7",
+                          "w");
+  EXPECT_TRUE(n.neutral);
+  EXPECT_EQ(n.search.parameter, "w.h");
+  EXPECT_DOUBLE_EQ(n.search.lo, 0.02);
+  EXPECT_DOUBLE_EQ(n.search.hi, 0.03);
+  EXPECT_EQ(n.search.fit, "pencil");
+  EXPECT_EQ(n.search.max_iter, 6);
+  EXPECT_EQ(join(n.search.overrides), "c.rho=7");  // the rest goes to the case
+}
+
+TEST(ValidateRows, RefusesBadForms) {
+  EXPECT_THROW(parse("max_abs:point_uz", "", "w"), dela::InputError);          // no T
+  EXPECT_THROW(parse("mean:point_uz:1", "", "w"), dela::InputError);           // unknown
+  EXPECT_THROW(parse("max_abs:point_uz:soon", "", "w"), dela::InputError);     // T not a number
+  EXPECT_THROW(parse("ratio:sigma", "a.b=1", "w"), dela::InputError);          // one run only
+  EXPECT_THROW(parse("sigma", "a.b=1 | a.b=2", "w"), dela::InputError);        // two runs, no ratio
+  EXPECT_THROW(parse("neutral_point", "neutral.parameter=a.b", "w"), dela::InputError);  // no bracket
+  EXPECT_THROW(parse("neutral_point", "neutral.parameter=a.b;neutral.bracket=1:2;neutral.history=x;neutral.tol=1", "w"),
+               dela::InputError);
+}
+
+TEST(ValidateRows, ValuesOnAKnownHistory) {
+  const dela::CaseResult r = run();
+  std::string why;
+  EXPECT_DOUBLE_EQ(value(parse("sigma", "", "w").q, r, "", why), 1.5);
+  // max |x| up to T = 0.5: the last peak before 0.5 (sin(40 t) = 1 at t = 5 pi / 80 = 0.3927)
+  // or the value near 0.5, whichever is larger; sampled, so to the O((40 dt)^2) of a peak.
+  double expect = 0;
+  for (int i = 0; i <= 500; ++i) expect = std::max(expect, std::abs(0.5 + std::exp(2e-3 * i) * std::sin(40e-3 * i)));
+  EXPECT_DOUBLE_EQ(value(parse("max_abs:point_uz:0.5", "", "w").q, r, "", why), expect);
+  EXPECT_NEAR(value(parse("rise:E_tot [:0.5", "", "w").q, r, "", why), 0.25, 1e-12);  // E rises monotonically
+  EXPECT_NEAR(value(parse("pencil_sigma:point_uz:0.1", "", "w").q, r, "", why), 2.0, 1e-6);
+  EXPECT_TRUE(why.empty()) << why;
+  // A history that stops before T gives no number, and says why.
+  EXPECT_TRUE(std::isnan(value(parse("max_abs:point_uz:2", "", "w").q, r, "run failed: x", why)));
+  EXPECT_NE(why.find("ends at t = 1"), std::string::npos) << why;
+  EXPECT_TRUE(std::isnan(value(parse("sigma", "", "w").q, r, "run failed: x", why)));
+  EXPECT_EQ(why, "run failed: x");
+  EXPECT_TRUE(std::isnan(value(parse("max_abs:probe_uz:0.5", "", "w").q, r, "", why)));
+}
+
+}  // namespace
