@@ -3,9 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
 
 #include "core/errors.hpp"
+#include "core/plot.hpp"
 #include "tool_validate_rows.hpp"
+#include "tools.hpp"
 
 namespace {
 
@@ -79,4 +84,30 @@ TEST(ValidateRows, ValuesOnAKnownHistory) {
   EXPECT_TRUE(std::isnan(value(parse("max_abs:probe_uz:0.5", "", "w").q, r, "", why)));
 }
 
+// Every kind through `dela validate` on the strip of tests/app/neutral_strip.cfg, whose growth rate
+// and flutter onset have closed forms (tests/app/test_neutral_point.cpp): sigma(290) = 1.682823,
+// lambda_F = 279.84663 at mu/M = 0.1. Rows that must pass and one that must fail (a ratio
+// against the wrong value), so the test can fail both ways.
+TEST(ValidateRows, EveryKindThroughValidate) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(DELA_BINARY_DIR) / "test_validate_rows";
+  fs::remove_all(root);
+  fs::create_directories(root / "validation/strip");
+  fs::copy_file(fs::path(DELA_SOURCE_DIR) / "tests/app/neutral_strip.cfg", root / "validation/strip/strip.cfg");
+  std::ofstream(root / "validation/strip/reference.csv")
+      << "quantity,case,overrides,published,units,tolerance,tolerance_type,source,citation,reason,status\n"
+         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290,1.682823,1/s,1e-3,abs,closed form,test,pencil,\n"
+         // the same rate at 290 against 270 (both decay at -g/2 = -2.598 there): one run each
+         "ratio:pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290 | modal_vk.lambda=270,-0.647719,-,2e-3,abs,closed form,test,ratio,\n"
+         "ratio:max_abs:W:4,strip.cfg,modal_vk.lambda=290 | modal_vk.lambda=270,1,-,1e-3,abs,wrong,test,must fail,known_discrepancy\n"
+         "neutral_point,strip.cfg,neutral.parameter=modal_vk.lambda;neutral.bracket=270:290;neutral.history=W;"
+         "neutral.settle=1.5;neutral.fit=pencil;neutral.rel_tol=1e-6,279.84663,-,1e-3,abs,closed form,test,root,\n";
+  const dela::PlotSuppressor no_plots;
+  EXPECT_EQ(dela::tools::validate("strip", root, root / "out", false), 0);
+  std::ifstream rows(root / "out/rows.csv");
+  const std::string text((std::istreambuf_iterator<char>(rows)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("KNOWN"), std::string::npos) << text;
+}
+
 }  // namespace
+
