@@ -117,6 +117,7 @@ TEST(NeutralPoint, PencilFindsTheOnsetFromBelowTheCoalescence) {
   s.settle = 1.5;
   s.rel_tol = 1e-6;
   s.fit = "pencil";
+  s.overrides = {"run.output_dt=0.01"};  // 22 samples a period: the pencil's SVD costs samples cubed
   const NeutralPointResult r = neutral_point(s);
   ASSERT_TRUE(std::isfinite(r.root)) << r.status;
   for (const auto& row : r.rows) EXPECT_NEAR(row.sigma, sigma_exact(row.value, 0.1), 1e-3) << row.value;

@@ -87,21 +87,24 @@ TEST(ValidateRows, ValuesOnAKnownHistory) {
 // Every kind through `dela validate` on the strip of tests/app/neutral_strip.cfg, whose growth rate
 // and flutter onset have closed forms (tests/app/test_neutral_point.cpp): sigma(290) = 1.682823,
 // lambda_F = 279.84663 at mu/M = 0.1. Rows that must pass and one that must fail (a ratio
-// against the wrong value), so the test can fail both ways.
+// against the wrong value), so the test can fail both ways. Sampled every 0.01 (22 samples a
+// period): the pencil's SVD grows as the samples cubed.
 TEST(ValidateRows, EveryKindThroughValidate) {
   namespace fs = std::filesystem;
   const fs::path root = fs::path(DELA_BINARY_DIR) / "test_validate_rows";
   fs::remove_all(root);
   fs::create_directories(root / "validation/strip");
   fs::copy_file(fs::path(DELA_SOURCE_DIR) / "tests/app/neutral_strip.cfg", root / "validation/strip/strip.cfg");
+  // The runs' own plots cost a Python each (the suppressor below holds on this thread only).
+  std::ofstream(root / "validation/strip/strip.cfg", std::ios::app) << "\n[output]\nplots = false\n";
   std::ofstream(root / "validation/strip/reference.csv")
       << "quantity,case,overrides,published,units,tolerance,tolerance_type,source,citation,reason,status\n"
-         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290,1.682823,1/s,1e-3,abs,closed form,test,pencil,\n"
+         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01,1.682823,1/s,1e-3,abs,closed form,test,pencil,\n"
          // the same rate at 290 against 270 (both decay at -g/2 = -2.598 there): one run each
-         "ratio:pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290 | modal_vk.lambda=270,-0.647719,-,2e-3,abs,closed form,test,ratio,\n"
+         "ratio:pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01 | modal_vk.lambda=270;run.output_dt=0.01,-0.647719,-,2e-3,abs,closed form,test,ratio,\n"
          "ratio:max_abs:W:4,strip.cfg,modal_vk.lambda=290 | modal_vk.lambda=270,1,-,1e-3,abs,wrong,test,must fail,known_discrepancy\n"
          "neutral_point,strip.cfg,neutral.parameter=modal_vk.lambda;neutral.bracket=270:290;neutral.history=W;"
-         "neutral.settle=1.5;neutral.fit=pencil;neutral.rel_tol=1e-6,279.84663,-,1e-3,abs,closed form,test,root,\n";
+         "neutral.settle=1.5;neutral.fit=pencil;neutral.rel_tol=1e-6;run.output_dt=0.01,279.84663,-,1e-3,abs,closed form,test,root,\n";
   const dela::PlotSuppressor no_plots;
   EXPECT_EQ(dela::tools::validate("strip", root, root / "out", false), 0);
   std::ifstream rows(root / "out/rows.csv");
