@@ -14,6 +14,11 @@ Read from the runs' own summary.json (piston_theory.lco_compare; lambda from cas
   modal LOGS/lco_branch/modal12x5_fine_up and _fine_down: 12x5 modes, continuation in steps of
        25, rising (branch B) and falling from 1200 (branch A and the upper family), probe 0.75a
        (0.75a amplitude and frequency only); LOGS/lco_modal1000/p0.75, p0.5: 16x5, 900 -> 1000.
+       LOGS/s10/h18 (session 10, all from rest, SDIRK 4e-3 + KLU, t = 30 s): rest_1100/out and
+       rest_1200/out (16/20/24); lambda = 1000 from rest_1000 (16, 20), lco_1000_24 (24, from
+       the settled 900 cycle: the same cycle as from rest, README) and rest28_1000 (28),
+       measured from the histories by history_limits.py; modal_<lambda>_0.75 / _0.5: modal 16x5
+       from the case's 0.1 h start at 1100, 1200.
 lambda = 800 has no run folder (session 5); its FE meshes and modal value are the README's
 "Convergence" table. The modal 16x5 values at 600, 700, 900 are the reference.csv rows.
 """
@@ -32,6 +37,7 @@ sys.path.insert(0, os.path.join(here, ".."))
 sys.path.insert(0, here)
 from figure_style import finish  # noqa: E402
 from branches import fe_steps, modal_steps  # noqa: E402
+import history_limits  # noqa: E402
 
 KEYS = ("amplitude_point_von_karman_global", "amplitude_von_karman_global",
         "frequency_von_karman_global")
@@ -55,9 +61,24 @@ def fe_run(out):
     return lam_of(out), vals, lim, "/".join(str(n) for n in meshes[-3:])
 
 
+def fe_histories(lam, runs):
+    """(lambda, {mesh: values}, limit, label) from (run folder, n) pairs (history_limits.py)."""
+    vals = {n: history_limits.lco(d, n) for d, n in runs}
+    ns = [n for _, n in runs]
+    q = ("0.75a", "centre", "omega")
+    lim = tuple(history_limits.richardson(ns[-3:], [vals[n][k][0] for n in ns[-3:]])[0] for k in q)
+    return lam, {n: tuple(vals[n][k][0] for k in q) for n in ns}, lim, "/".join(map(str, ns[-3:]))
+
+
 def main(png, logs):
     fe = [fe_run(os.path.join(logs, d, "out")) for d in
           ("lco_600", "lco_700", "lco_900", "lco_900_20", "lco_900_24", "lco_1000", "lco_1000_24")]
+    s10 = os.path.join(logs, "s10", "h18")
+    fe.append(fe_histories(1000.0, [(os.path.join(s10, "rest_1000", "out", "runs"), 16),
+                                    (os.path.join(s10, "rest_1000", "out", "runs"), 20),
+                                    (os.path.join(logs, "lco_1000_24", "out", "runs"), 24),
+                                    (os.path.join(s10, "rest28_1000", "out", "runs"), 28)]))
+    fe += [fe_run(os.path.join(s10, f"rest_{lam}", "out")) for lam in (1100, 1200)]
     fe800 = (800.0, {8: (1.1183, 0.4862, 53.81), 12: (1.0785, 0.4380, 54.80),
                      16: (1.0615, 0.4206, 55.14)}, None, "8/12/16")
     fe.append(fe800)
@@ -67,6 +88,10 @@ def main(png, logs):
     m50 = modal_steps(os.path.join(logs, "lco_modal1000", "p0.5"))
     for (_, lam, a), (_, _, c) in zip(m75, m50):
         modal16[int(lam)] = (a["half_range_probe"], c["half_range_probe"], a["frequency"])
+    for lam in (1100, 1200):
+        a = json.load(open(os.path.join(s10, f"modal_{lam}_0.75", "summary.json")))
+        c = json.load(open(os.path.join(s10, f"modal_{lam}_0.5", "summary.json")))
+        modal16[lam] = (a["half_range_probe"], c["half_range_probe"], a["frequency"])
     up = modal_steps(os.path.join(logs, "lco_branch", "modal12x5_fine_up"))
     down = modal_steps(os.path.join(logs, "lco_branch", "modal12x5_fine_down"))
     fe8 = fe_steps(os.path.join(logs, "lco_branch", "fe8"))
@@ -75,7 +100,7 @@ def main(png, logs):
     for q, ax in enumerate(axes):
         lam = sorted(modal16)
         ax.plot(lam, [modal16[l][q] for l in lam], "k-o", ms=5,
-                label="modal 16x5 (reference rows; 1000: branch B)")
+                label="modal 16x5 (reference rows; 1000: branch B, 1100: A, 1200: from 0.1 h)")
         if q != 1:  # the 12x5 chains record the 0.75a probe only
             key = ("half_range_probe", None, "frequency")[q]
             ax.plot([p[1] for p in up], [p[2][key] for p in up], "-", color="0.35", lw=1,
@@ -84,12 +109,13 @@ def main(png, logs):
                     label="modal 12x5, falling from 1200 (branch A, upper family)")
             ax.plot([p[1] for p in fe8], [p[2][key] for p in fe8], "x:", color="tab:orange",
                     label="FE 8x8 chain 900 → 1200 → 900 (steps of 100)")
-        for n, col in zip((8, 12, 16, 20, 24), (0.35, 0.5, 0.65, 0.8, 0.95)):
+        for n, col in zip((8, 12, 16, 20, 24, 28), (0.3, 0.42, 0.54, 0.66, 0.8, 0.95)):
             pts = sorted({(l, v[n][q]) for l, v, _, _ in fe if n in v})
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "o--", ms=4,
                         color=plt.cm.Blues(col), label=f"FE {n}x{n}x2")
-        for seq, mk in (("8/12/16", "rx"), ("12/16/20", "m+"), ("16/20/24", "g*")):
+        for seq, mk in (("8/12/16", "rx"), ("12/16/20", "m+"), ("16/20/24", "g*"),
+                        ("20/24/28", "c^")):
             pts = sorted((l, lim[q]) for l, _, lim, s in fe if lim and s == seq)
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, ms=9, mew=2,
@@ -99,8 +125,7 @@ def main(png, logs):
     axes[0].legend(fontsize=6.5, loc="upper left")
     for ax in axes[1:]:
         ax.legend().remove() if ax.get_legend() else None
-    fig.suptitle("SS square panel LCO, modal von Kármán against the FE mesh sequence (complete "
-                 "runs; FE meshes ≥ 12 stop at 1000: 1100/1200 not run)")
+    fig.suptitle("SS square panel LCO, modal von Kármán against the FE mesh sequence (complete runs)")
     fig.tight_layout()
     fig.savefig(png)
 
