@@ -52,6 +52,8 @@ EdgeGraph build_edge_graph(const SimplexMesh& m) {
     for (std::size_t s = 0; s < owner.size(); ++s) items[std::size_t(fill[std::size_t(owner[s])]++)] = int(s);
   };
   csr(ne, g.slot_edge, g.edge_ptr, g.edge_slot);
+  g.slot_pos.resize(g.edge_slot.size());
+  for (std::size_t q = 0; q < g.edge_slot.size(); ++q) g.slot_pos[std::size_t(g.edge_slot[q])] = int(q);
   std::vector<int> corner_dof(nc * std::size_t(k));
   for (std::size_t s = 0; s < corner_dof.size(); ++s) corner_dof[s] = m.dof[std::size_t(m.cells[s])];
   csr(std::size_t(g.num_dofs), corner_dof, g.dof_ptr, g.dof_corner);

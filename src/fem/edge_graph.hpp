@@ -32,8 +32,10 @@ struct EdgeGraph {
   std::vector<std::array<int, 2>> local_pairs;
   std::vector<int> slot_edge;
   std::vector<signed char> slot_sign;
-  // Edge -> its cell slots (CSR), for gathering per-edge coefficients.
-  std::vector<int> edge_ptr, edge_slot;
+  // Edge -> its cell slots (CSR, each edge's slots in increasing order), for gathering
+  // per-edge coefficients; slot_pos is the inverse (edge_slot[slot_pos[s]] == s), so that a cell
+  // loop can write a slot's term where the edge loop then reads it in sequence.
+  std::vector<int> edge_ptr, edge_slot, slot_pos;
   // Dof -> its cell corners (CSR of c * (dim + 1) + a), for gathering per-dof quantities.
   std::vector<int> dof_ptr, dof_corner;
 

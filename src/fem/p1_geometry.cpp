@@ -9,33 +9,39 @@ namespace dela::fem {
 namespace {
 
 // The smallest cell measure and its cell, NaN counting as smallest and ties going to the lower
-// index, so that the answer does not depend on how the cells were split among the threads.
+// index: a total order, so that the answer does not depend on how the cells were split among
+// the threads (each thread offers its cells, the threads' results are merged).
+struct MinMeasure {
+  double value = std::numeric_limits<double>::infinity();
+  long cell = -1;
+  void offer(double a, long ia) {
+    const bool first = std::isnan(a) != std::isnan(value) ? std::isnan(a) : a < value || (!(a > value) && ia < cell);
+    if (cell < 0 || first) value = a, cell = ia;
+  }
+  void merge(const MinMeasure& o) {
+    if (o.cell >= 0) offer(o.value, o.cell);
+  }
+};
+
 void find_min_measure(CellGeometry& g) {
   const long nc = long(g.measure.size());
-  auto before = [](double a, long ia, double b, long ib) {
-    if (std::isnan(a) != std::isnan(b)) return std::isnan(a);
-    return a < b || (!(a > b) && ia < ib);
-  };
-  double best = std::numeric_limits<double>::infinity();
-  long best_c = -1;
+  MinMeasure best;
 #pragma omp parallel
   {
-    double m = std::numeric_limits<double>::infinity();
-    long mc = -1;
+    MinMeasure mine;
 #pragma omp for schedule(static) nowait
-    for (long c = 0; c < nc; ++c)
-      if (mc < 0 || before(g.measure[std::size_t(c)], c, m, mc)) m = g.measure[std::size_t(c)], mc = c;
+    for (long c = 0; c < nc; ++c) mine.offer(g.measure[std::size_t(c)], c);
 #pragma omp critical
-    if (mc >= 0 && (best_c < 0 || before(m, mc, best, best_c))) best = m, best_c = mc;
+    best.merge(mine);
   }
-  g.min_measure = best;
-  g.min_cell = best_c;
+  g.min_measure = best.value;
+  g.min_cell = best.cell;
 }
 
 // |c| grad(phi_a), a = 0..D, of one cell from its node positions: the cofactors of the Jacobian
 // J = [p_1 - p_0, ..., p_D - p_0] divided by D! (grad(phi_a) = row a-1 of J^-1 = cof^T / det).
 template <int D>
-double scaled_gradients(const double* const* p, double S[D + 1][D]) {
+[[gnu::always_inline]] inline double scaled_gradients(const double* const* p, double S[D + 1][D]) {
   if constexpr (D == 2) {
     const double j00 = p[1][0] - p[0][0], j01 = p[2][0] - p[0][0];
     const double j10 = p[1][1] - p[0][1], j11 = p[2][1] - p[0][1];
@@ -179,40 +185,66 @@ void moving_geometry_impl(const SimplexMesh& m, const EdgeGraph& graph, const st
   g.grad.clear();
   g.slot_eta.resize(std::size_t(nc * np * D));
   const double ce = 1.0 / (2.0 * k), cm = 1.0 / (k * (k + 1.0));
-#pragma omp parallel for schedule(static)
-  for (long c = 0; c < nc; ++c) {
-    const int* n = m.cell(std::size_t(c));
-    const double* p[k];
-    for (int a = 0; a < k; ++a) p[a] = &x[std::size_t(n[a] * D)];
-    double S[k][D];
-    g.measure[std::size_t(c)] = scaled_gradients<D>(p, S);
-    double rate = 0.0;
-    for (int a = 0; a < k; ++a)
-      for (int r = 0; r < D; ++r) rate += S[a][r] * v[std::size_t(n[a] * D + r)];
-    g.rate[std::size_t(c)] = rate / k;
-    for (int q = 0; q < np; ++q) {
-      const auto [a, b] = graph.local_pairs[std::size_t(q)];
-      const std::size_t s = std::size_t(c * np + q);
-      const double w = ce * graph.slot_sign[s];
-      for (int r = 0; r < D; ++r) g.slot_eta[s * D + std::size_t(r)] = w * (S[a][r] - S[b][r]);
+  int pa[np], pb[np];
+  for (int q = 0; q < np; ++q) pa[q] = graph.local_pairs[std::size_t(q)][0], pb[q] = graph.local_pairs[std::size_t(q)][1];
+  const int* cells = m.cells.data();
+  const double* xp = x.data();
+  const double* vp = v.data();
+  const signed char* sign = graph.slot_sign.data();
+  const int* pos = graph.slot_pos.data();
+  double* slot_eta = g.slot_eta.data();
+  double* measure = g.measure.data();
+  double* rate_out = g.rate.data();
+  // One pass over the cells: measure (with the smallest one), volume rate, and each pair slot's
+  // part of eta written at its position in the edge CSR (slot_pos), so that the edge pass below
+  // reads its terms in sequence, in the same order as before (edge_slot), hence the same sums.
+  MinMeasure best;
+#pragma omp parallel
+  {
+    MinMeasure mine;
+#pragma omp for schedule(static) nowait
+    for (long c = 0; c < nc; ++c) {
+      const int* n = cells + c * k;
+      const double* p[k];
+      for (int a = 0; a < k; ++a) p[a] = xp + std::size_t(n[a]) * D;
+      double S[k][D];
+      const double meas = scaled_gradients<D>(p, S);
+      measure[c] = meas;
+      mine.offer(meas, c);
+      double rate = 0.0;
+      for (int a = 0; a < k; ++a)
+        for (int r = 0; r < D; ++r) rate += S[a][r] * vp[std::size_t(n[a]) * D + std::size_t(r)];
+      rate_out[c] = rate / k;
+      for (int q = 0; q < np; ++q) {
+        const std::size_t s = std::size_t(c * np + q);
+        const double w = ce * sign[s];
+        double* out = slot_eta + std::size_t(pos[s]) * D;
+        for (int r = 0; r < D; ++r) out[r] = w * (S[pa[q]][r] - S[pb[q]][r]);
+      }
     }
+#pragma omp critical
+    best.merge(mine);
   }
-  find_min_measure(g);
+  g.min_measure = best.value;
+  g.min_cell = best.cell;
   eg.eta.resize(std::size_t(ne * D));
   eg.eta_norm.resize(std::size_t(ne));
   if (with_mass) eg.edge_mass.resize(std::size_t(ne));
+  const int* ptr = graph.edge_ptr.data();
+  const int* eslot = graph.edge_slot.data();
+  double* eta_out = eg.eta.data();
+  double* norm_out = eg.eta_norm.data();
 #pragma omp parallel for schedule(static)
   for (long e = 0; e < ne; ++e) {
     double eta[D] = {}, mass = 0.0;
-    for (int q = graph.edge_ptr[std::size_t(e)]; q < graph.edge_ptr[std::size_t(e) + 1]; ++q) {
-      const unsigned s = unsigned(graph.edge_slot[std::size_t(q)]);
-      const double* se = &g.slot_eta[std::size_t(s) * D];
+    for (int q = ptr[e]; q < ptr[e + 1]; ++q) {
+      const double* se = slot_eta + std::size_t(q) * D;
       for (int r = 0; r < D; ++r) eta[r] += se[r];
-      if (with_mass) mass += g.measure[s / np] * cm;
+      if (with_mass) mass += measure[unsigned(eslot[q]) / np] * cm;
     }
     double n2 = 0.0;
-    for (int r = 0; r < D; ++r) eg.eta[std::size_t(e * D + r)] = eta[r], n2 += eta[r] * eta[r];
-    eg.eta_norm[std::size_t(e)] = std::sqrt(n2);
+    for (int r = 0; r < D; ++r) eta_out[e * D + r] = eta[r], n2 += eta[r] * eta[r];
+    norm_out[e] = std::sqrt(n2);
     if (with_mass) eg.edge_mass[std::size_t(e)] = mass;
   }
   if (with_mass) {

@@ -27,7 +27,8 @@ struct CellGeometry {
   double min_measure = 0.0;
   long min_cell = -1;           // the cell of smallest measure
   std::vector<double> rate;     // d/dt (|c| / (d+1)) per cell (only from the overload with v)
-  std::vector<double> slot_eta; // dim per cell pair slot: that cell's part of eta (moving_geometry only)
+  std::vector<double> slot_eta; // dim per cell pair slot: that cell's part of eta, stored at the
+                                // slot's position in the edge CSR (moving_geometry only)
 };
 
 struct EdgeGeometry {
