@@ -1,8 +1,10 @@
 #include "fem/p1_geometry.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace dela::fem {
 
@@ -38,25 +40,31 @@ void find_min_measure(CellGeometry& g) {
   g.min_cell = best.cell;
 }
 
-// |c| grad(phi_a), a = 0..D, of one cell from its node positions: the cofactors of the Jacobian
-// J = [p_1 - p_0, ..., p_D - p_0] divided by D! (grad(phi_a) = row a-1 of J^-1 = cof^T / det).
-template <int D>
-[[gnu::always_inline]] inline double scaled_gradients(const double* const* p, double S[D + 1][D]) {
+// Two cells in the lanes of one SSE2 register (GCC vector extension): each lane's arithmetic is
+// the scalar IEEE double arithmetic, operation for operation (the build contracts nothing into
+// FMAs), so a cell's numbers do not depend on whether it went through the scalar or the lanes.
+using Lanes2 = double __attribute__((vector_size(16)));
+
+// |c| grad(phi_a), a = 0..D, of one cell from its node positions P[a]: the cofactors of the
+// Jacobian J = [p_1 - p_0, ..., p_D - p_0] divided by D! (grad(phi_a) = row a-1 of J^-1 =
+// cof^T / det); returns |c| (signed). T = double (one cell) or Lanes2 (two cells).
+template <int D, class T>
+[[gnu::always_inline]] inline T scaled_gradients(const T (&P)[D + 1][D], T (&S)[D + 1][D]) {
   if constexpr (D == 2) {
-    const double j00 = p[1][0] - p[0][0], j01 = p[2][0] - p[0][0];
-    const double j10 = p[1][1] - p[0][1], j11 = p[2][1] - p[0][1];
+    const T j00 = P[1][0] - P[0][0], j01 = P[2][0] - P[0][0];
+    const T j10 = P[1][1] - P[0][1], j11 = P[2][1] - P[0][1];
     S[1][0] = 0.5 * j11, S[1][1] = -0.5 * j01;
     S[2][0] = -0.5 * j10, S[2][1] = 0.5 * j00;
     for (int r = 0; r < 2; ++r) S[0][r] = -S[1][r] - S[2][r];
     return 0.5 * (j00 * j11 - j01 * j10);
   } else {
-    double J[3][3];
+    T J[3][3];
     for (int a = 0; a < 3; ++a)
-      for (int r = 0; r < 3; ++r) J[r][a] = p[a + 1][r] - p[0][r];
+      for (int r = 0; r < 3; ++r) J[r][a] = P[a + 1][r] - P[0][r];
     constexpr double s6 = 1.0 / 6.0;
-    const double c00 = J[1][1] * J[2][2] - J[1][2] * J[2][1];
-    const double c01 = J[1][2] * J[2][0] - J[1][0] * J[2][2];
-    const double c02 = J[1][0] * J[2][1] - J[1][1] * J[2][0];
+    const T c00 = J[1][1] * J[2][2] - J[1][2] * J[2][1];
+    const T c01 = J[1][2] * J[2][0] - J[1][0] * J[2][2];
+    const T c02 = J[1][0] * J[2][1] - J[1][1] * J[2][0];
     S[1][0] = c00 * s6, S[2][0] = c01 * s6, S[3][0] = c02 * s6;
     S[1][1] = (J[0][2] * J[2][1] - J[0][1] * J[2][2]) * s6;
     S[2][1] = (J[0][0] * J[2][2] - J[0][2] * J[2][0]) * s6;
@@ -67,6 +75,18 @@ template <int D>
     for (int r = 0; r < 3; ++r) S[0][r] = -(S[1][r] + S[2][r] + S[3][r]);
     return (J[0][0] * c00 + J[0][1] * c01 + J[0][2] * c02) * s6;
   }
+}
+
+// The scalar form for cell_geometry: |c| and |c| grad(phi_a) into Sf ((D + 1) * D values).
+template <int D>
+double scaled_gradients_of(const double* x, const int* n, double* Sf) {
+  double P[D + 1][D], S[D + 1][D];
+  for (int a = 0; a <= D; ++a)
+    for (int r = 0; r < D; ++r) P[a][r] = x[std::size_t(n[a]) * D + std::size_t(r)];
+  const double meas = scaled_gradients<D>(P, S);
+  for (int a = 0; a <= D; ++a)
+    for (int r = 0; r < D; ++r) Sf[a * D + r] = S[a][r];
+  return meas;
 }
 
 void cell_geometry_impl(const SimplexMesh& m, const std::vector<double>& x, const std::vector<double>* v,
@@ -81,13 +101,10 @@ void cell_geometry_impl(const SimplexMesh& m, const std::vector<double>& x, cons
     const int* n = m.cell(std::size_t(c));
     double* gr = &g.grad[std::size_t(c * k * d)];
     // grad(phi_a) = (|c| grad(phi_a)) / |c|: the cofactor form shared with moving_geometry
-    const double* p[4];
-    for (int a = 0; a < k; ++a) p[a] = &x[std::size_t(n[a] * d)];
-    double S2[3][2], S3[4][3];
-    const double meas = d == 2 ? scaled_gradients<2>(p, S2) : scaled_gradients<3>(p, S3);
+    double Sf[12];
+    const double meas = d == 2 ? scaled_gradients_of<2>(x.data(), n, Sf) : scaled_gradients_of<3>(x.data(), n, Sf);
     g.measure[std::size_t(c)] = meas;
     const double inv = 1.0 / meas;
-    const double* Sf = d == 2 ? &S2[0][0] : &S3[0][0];
     for (int q = 0; q < k * d; ++q) gr[q] = Sf[q] * inv;
     if (v) {
       double div = 0.0;
@@ -185,8 +202,13 @@ void moving_geometry_impl(const SimplexMesh& m, const EdgeGraph& graph, const st
   g.grad.clear();
   g.slot_eta.resize(std::size_t(nc * np * D));
   const double ce = 1.0 / (2.0 * k), cm = 1.0 / (k * (k + 1.0));
-  int pa[np], pb[np];
-  for (int q = 0; q < np; ++q) pa[q] = graph.local_pairs[std::size_t(q)][0], pb[q] = graph.local_pairs[std::size_t(q)][1];
+  // The local pairs (a, b) of a cell's slots as build_edge_graph numbers them, as constants so
+  // that S stays in registers.
+  constexpr std::array<int, 6> pa = D == 2 ? std::array<int, 6>{0, 0, 1} : std::array<int, 6>{0, 0, 0, 1, 1, 2};
+  constexpr std::array<int, 6> pb = D == 2 ? std::array<int, 6>{1, 2, 2} : std::array<int, 6>{1, 2, 3, 2, 3, 3};
+  for (int q = 0; q < np; ++q)
+    if (graph.local_pairs[std::size_t(q)] != std::array<int, 2>{pa[std::size_t(q)], pb[std::size_t(q)]})
+      throw std::logic_error("moving_geometry: unexpected local pair order of the edge graph");
   const int* cells = m.cells.data();
   const double* xp = x.data();
   const double* vp = v.data();
@@ -195,31 +217,46 @@ void moving_geometry_impl(const SimplexMesh& m, const EdgeGraph& graph, const st
   double* slot_eta = g.slot_eta.data();
   double* measure = g.measure.data();
   double* rate_out = g.rate.data();
-  // One pass over the cells: measure (with the smallest one), volume rate, and each pair slot's
-  // part of eta written at its position in the edge CSR (slot_pos), so that the edge pass below
-  // reads its terms in sequence, in the same order as before (edge_slot), hence the same sums.
+  // One pass over the cells, two at a time in the lanes (an odd last cell fills both lanes and
+  // writes the same numbers twice): measure (with the smallest one), volume rate, and each pair
+  // slot's part of eta, written at its position in the edge CSR (slot_pos) so that the edge pass
+  // below reads its terms in sequence, in the same order as edge_slot (the same sums).
+  const long nb = (nc + 1) / 2;
   MinMeasure best;
 #pragma omp parallel
   {
     MinMeasure mine;
 #pragma omp for schedule(static) nowait
-    for (long c = 0; c < nc; ++c) {
-      const int* n = cells + c * k;
-      const double* p[k];
-      for (int a = 0; a < k; ++a) p[a] = xp + std::size_t(n[a]) * D;
-      double S[k][D];
-      const double meas = scaled_gradients<D>(p, S);
-      measure[c] = meas;
-      mine.offer(meas, c);
-      double rate = 0.0;
+    for (long bt = 0; bt < nb; ++bt) {
+      const long c0 = 2 * bt, c1 = std::min(c0 + 1, nc - 1);
+      const int* n0 = cells + c0 * k;
+      const int* n1 = cells + c1 * k;
+      Lanes2 P[k][D], U[k][D], S[k][D];
       for (int a = 0; a < k; ++a)
-        for (int r = 0; r < D; ++r) rate += S[a][r] * vp[std::size_t(n[a]) * D + std::size_t(r)];
-      rate_out[c] = rate / k;
+        for (int r = 0; r < D; ++r) {
+          const std::size_t i0 = std::size_t(n0[a]) * D + std::size_t(r), i1 = std::size_t(n1[a]) * D + std::size_t(r);
+          P[a][r] = Lanes2{xp[i0], xp[i1]};
+          U[a][r] = Lanes2{vp[i0], vp[i1]};
+        }
+      const Lanes2 meas = scaled_gradients<D>(P, S);
+      Lanes2 rate = {0.0, 0.0};
+      for (int a = 0; a < k; ++a)
+        for (int r = 0; r < D; ++r) rate += S[a][r] * U[a][r];
+      rate = rate / double(k);
+      measure[c0] = meas[0], measure[c1] = meas[1];
+      rate_out[c0] = rate[0], rate_out[c1] = rate[1];
+      mine.offer(meas[0], c0);
+      mine.offer(meas[1], c1);
+#pragma GCC unroll 6
       for (int q = 0; q < np; ++q) {
-        const std::size_t s = std::size_t(c * np + q);
-        const double w = ce * sign[s];
-        double* out = slot_eta + std::size_t(pos[s]) * D;
-        for (int r = 0; r < D; ++r) out[r] = w * (S[pa[q]][r] - S[pb[q]][r]);
+        const std::size_t s0 = std::size_t(c0 * np + q), s1 = std::size_t(c1 * np + q);
+        const Lanes2 w = {ce * sign[s0], ce * sign[s1]};
+        double* o0 = slot_eta + std::size_t(pos[s0]) * D;
+        double* o1 = slot_eta + std::size_t(pos[s1]) * D;
+        for (int r = 0; r < D; ++r) {
+          const Lanes2 e = w * (S[pa[std::size_t(q)]][r] - S[pb[std::size_t(q)]][r]);
+          o0[r] = e[0], o1[r] = e[1];
+        }
       }
     }
 #pragma omp critical
