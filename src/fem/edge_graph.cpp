@@ -6,6 +6,24 @@
 
 namespace dela::fem {
 
+void set_cell_blocks(EdgeGraph& g, int cell_block) {
+  if (cell_block <= 0 || cell_block % 2) throw std::invalid_argument("edge graph: cell block size must be positive and even");
+  g.cell_block = cell_block;
+  const std::size_t ne = g.num_edges();
+  g.straddle_edge.clear();
+  g.slot_code.resize(g.edge_slot.size());
+  g.straddle_ptr.assign(1, 0);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const int q0 = g.edge_ptr[e], q1 = g.edge_ptr[e + 1];
+    const auto block = [&](int q) { return std::size_t(g.edge_slot[std::size_t(q)]) / std::size_t(g.pairs_per_cell) / std::size_t(cell_block); };
+    const bool straddles = block(q0) != block(q1 - 1);  // slots in increasing order: first and last cell
+    if (straddles) g.straddle_edge.push_back(int(e));
+    for (int q = q0; q < q1; ++q)
+      g.slot_code[std::size_t(g.edge_slot[std::size_t(q)])] = straddles ? -1 - g.straddle_ptr.back() - (q - q0) : int(e);
+    if (straddles) g.straddle_ptr.push_back(g.straddle_ptr.back() + (q1 - q0));
+  }
+}
+
 EdgeGraph build_edge_graph(const SimplexMesh& m) {
   EdgeGraph g;
   g.dim = m.dim;
@@ -52,8 +70,7 @@ EdgeGraph build_edge_graph(const SimplexMesh& m) {
     for (std::size_t s = 0; s < owner.size(); ++s) items[std::size_t(fill[std::size_t(owner[s])]++)] = int(s);
   };
   csr(ne, g.slot_edge, g.edge_ptr, g.edge_slot);
-  g.slot_pos.resize(g.edge_slot.size());
-  for (std::size_t q = 0; q < g.edge_slot.size(); ++q) g.slot_pos[std::size_t(g.edge_slot[q])] = int(q);
+  set_cell_blocks(g, g.cell_block);
   std::vector<int> corner_dof(nc * std::size_t(k));
   for (std::size_t s = 0; s < corner_dof.size(); ++s) corner_dof[s] = m.dof[std::size_t(m.cells[s])];
   csr(std::size_t(g.num_dofs), corner_dof, g.dof_ptr, g.dof_corner);

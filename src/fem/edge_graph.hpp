@@ -33,9 +33,16 @@ struct EdgeGraph {
   std::vector<int> slot_edge;
   std::vector<signed char> slot_sign;
   // Edge -> its cell slots (CSR, each edge's slots in increasing order), for gathering
-  // per-edge coefficients; slot_pos is the inverse (edge_slot[slot_pos[s]] == s), so that a cell
-  // loop can write a slot's term where the edge loop then reads it in sequence.
-  std::vector<int> edge_ptr, edge_slot, slot_pos;
+  // per-edge coefficients.
+  std::vector<int> edge_ptr, edge_slot;
+  // Cell blocks of cell_block cells (a fixed size, not the thread count): a cell loop that runs
+  // each block in one thread, in increasing cell order, can add a slot's term straight into its
+  // edge when all the edge's cells lie in one block (slot_code[s] = e >= 0): the terms then
+  // arrive in edge_slot order. The other edges ("straddling", straddle_edge, increasing) take
+  // their terms from a buffer, slot_code[s] = -1 - position, the positions of each straddling
+  // edge's slots consecutive in edge_slot order (CSR straddle_ptr).
+  int cell_block = 8192;
+  std::vector<int> slot_code, straddle_edge, straddle_ptr;
   // Dof -> its cell corners (CSR of c * (dim + 1) + a), for gathering per-dof quantities.
   std::vector<int> dof_ptr, dof_corner;
 
@@ -53,5 +60,8 @@ struct EdgeGraph {
 };
 
 EdgeGraph build_edge_graph(const SimplexMesh& m);
+// Sets the cell blocks (cell_block > 0, even: a two-cell batch never straddles two blocks) and
+// their slot codes; build_edge_graph uses the default size. Any size gives the same geometry.
+void set_cell_blocks(EdgeGraph& g, int cell_block);
 
 }  // namespace dela::fem

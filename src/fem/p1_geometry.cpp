@@ -200,7 +200,6 @@ void moving_geometry_impl(const SimplexMesh& m, const EdgeGraph& graph, const st
   g.measure.resize(std::size_t(nc));
   g.rate.resize(std::size_t(nc));
   g.grad.clear();
-  g.slot_eta.resize(std::size_t(nc * np * D));
   const double ce = 1.0 / (2.0 * k), cm = 1.0 / (k * (k + 1.0));
   // The local pairs (a, b) of a cell's slots as build_edge_graph numbers them, as constants so
   // that S stays in registers.
@@ -213,49 +212,73 @@ void moving_geometry_impl(const SimplexMesh& m, const EdgeGraph& graph, const st
   const double* xp = x.data();
   const double* vp = v.data();
   const signed char* sign = graph.slot_sign.data();
-  const int* pos = graph.slot_pos.data();
-  double* slot_eta = g.slot_eta.data();
+  const int* code = graph.slot_code.data();
+  const std::size_t nst = std::size_t(graph.straddle_ptr.back());
+  g.slot_eta.resize(nst * D);
+  eg.eta.assign(std::size_t(ne * D), 0.0);
+  eg.eta_norm.resize(std::size_t(ne));
+  if (with_mass) eg.edge_mass.assign(std::size_t(ne), 0.0), g.slot_mass.resize(nst);
+  double* buf = g.slot_eta.data();
+  double* buf_mass = g.slot_mass.data();
+  double* eta = eg.eta.data();
+  double* edge_mass = eg.edge_mass.data();
   double* measure = g.measure.data();
   double* rate_out = g.rate.data();
-  // One pass over the cells, two at a time in the lanes (an odd last cell fills both lanes and
-  // writes the same numbers twice): measure (with the smallest one), volume rate, and each pair
-  // slot's part of eta, written at its position in the edge CSR (slot_pos) so that the edge pass
-  // below reads its terms in sequence, in the same order as edge_slot (the same sums).
-  const long nb = (nc + 1) / 2;
+  // One pass over the cells, block by block (graph.cell_block, one thread per block, cells
+  // in increasing order) and two cells at a time in the lanes (an odd last cell fills both lanes
+  // and writes once): measure (with the smallest one), volume rate, and each pair slot's part of
+  // eta (and of the edge mass), added straight into its edge if the edge lies in the block, else
+  // kept in the straddling edges' buffer. Each edge's terms are thus summed from 0 in edge_slot
+  // order, as an edge loop over edge_slot would: the same numbers, whatever the thread count.
+  const long nblocks = (nc + graph.cell_block - 1) / graph.cell_block;
   MinMeasure best;
 #pragma omp parallel
   {
     MinMeasure mine;
 #pragma omp for schedule(static) nowait
-    for (long bt = 0; bt < nb; ++bt) {
-      const long c0 = 2 * bt, c1 = std::min(c0 + 1, nc - 1);
-      const int* n0 = cells + c0 * k;
-      const int* n1 = cells + c1 * k;
-      Lanes2 P[k][D], U[k][D], S[k][D];
-      for (int a = 0; a < k; ++a)
-        for (int r = 0; r < D; ++r) {
-          const std::size_t i0 = std::size_t(n0[a]) * D + std::size_t(r), i1 = std::size_t(n1[a]) * D + std::size_t(r);
-          P[a][r] = Lanes2{xp[i0], xp[i1]};
-          U[a][r] = Lanes2{vp[i0], vp[i1]};
-        }
-      const Lanes2 meas = scaled_gradients<D>(P, S);
-      Lanes2 rate = {0.0, 0.0};
-      for (int a = 0; a < k; ++a)
-        for (int r = 0; r < D; ++r) rate += S[a][r] * U[a][r];
-      rate = rate / double(k);
-      measure[c0] = meas[0], measure[c1] = meas[1];
-      rate_out[c0] = rate[0], rate_out[c1] = rate[1];
-      mine.offer(meas[0], c0);
-      mine.offer(meas[1], c1);
+    for (long blk = 0; blk < nblocks; ++blk) {
+      const long cend = std::min(nc, (blk + 1) * long(graph.cell_block));
+      for (long c0 = blk * long(graph.cell_block); c0 < cend; c0 += 2) {
+        const long c1 = std::min(c0 + 1, nc - 1);
+        const int* n0 = cells + c0 * k;
+        const int* n1 = cells + c1 * k;
+        Lanes2 P[k][D], U[k][D], S[k][D];
+        for (int a = 0; a < k; ++a)
+          for (int r = 0; r < D; ++r) {
+            const std::size_t i0 = std::size_t(n0[a]) * D + std::size_t(r), i1 = std::size_t(n1[a]) * D + std::size_t(r);
+            P[a][r] = Lanes2{xp[i0], xp[i1]};
+            U[a][r] = Lanes2{vp[i0], vp[i1]};
+          }
+        const Lanes2 meas = scaled_gradients<D>(P, S);
+        Lanes2 rate = {0.0, 0.0};
+        for (int a = 0; a < k; ++a)
+          for (int r = 0; r < D; ++r) rate += S[a][r] * U[a][r];
+        rate = rate / double(k);
+        const Lanes2 mc = meas * cm;
+        Lanes2 e[np][D];
 #pragma GCC unroll 6
-      for (int q = 0; q < np; ++q) {
-        const std::size_t s0 = std::size_t(c0 * np + q), s1 = std::size_t(c1 * np + q);
-        const Lanes2 w = {ce * sign[s0], ce * sign[s1]};
-        double* o0 = slot_eta + std::size_t(pos[s0]) * D;
-        double* o1 = slot_eta + std::size_t(pos[s1]) * D;
-        for (int r = 0; r < D; ++r) {
-          const Lanes2 e = w * (S[pa[std::size_t(q)]][r] - S[pb[std::size_t(q)]][r]);
-          o0[r] = e[0], o1[r] = e[1];
+        for (int q = 0; q < np; ++q) {
+          const Lanes2 w = {ce * sign[c0 * np + q], ce * sign[c1 * np + q]};
+          for (int r = 0; r < D; ++r) e[q][r] = w * (S[pa[std::size_t(q)]][r] - S[pb[std::size_t(q)]][r]);
+        }
+        for (int l = 0; l < (c1 > c0 ? 2 : 1); ++l) {
+          const long c = l ? c1 : c0;
+          measure[c] = meas[l];
+          rate_out[c] = rate[l];
+          mine.offer(meas[l], c);
+#pragma GCC unroll 6
+          for (int q = 0; q < np; ++q) {
+            const int to = code[c * np + q];
+            if (to >= 0) {
+              double* o = eta + std::size_t(to) * D;
+              for (int r = 0; r < D; ++r) o[r] += e[q][r][l];
+              if (with_mass) edge_mass[to] += mc[l];
+            } else {
+              double* o = buf + std::size_t(-1 - to) * D;
+              for (int r = 0; r < D; ++r) o[r] = e[q][r][l];
+              if (with_mass) buf_mass[-1 - to] = mc[l];
+            }
+          }
         }
       }
     }
@@ -264,25 +287,25 @@ void moving_geometry_impl(const SimplexMesh& m, const EdgeGraph& graph, const st
   }
   g.min_measure = best.value;
   g.min_cell = best.cell;
-  eg.eta.resize(std::size_t(ne * D));
-  eg.eta_norm.resize(std::size_t(ne));
-  if (with_mass) eg.edge_mass.resize(std::size_t(ne));
-  const int* ptr = graph.edge_ptr.data();
-  const int* eslot = graph.edge_slot.data();
-  double* eta_out = eg.eta.data();
+  // The straddling edges: their terms from the buffer, in edge_slot order.
+  const long ns = long(graph.straddle_edge.size());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < ns; ++i) {
+    const std::size_t e = std::size_t(graph.straddle_edge[std::size_t(i)]);
+    double se[D] = {}, mass = 0.0;
+    for (int q = graph.straddle_ptr[std::size_t(i)]; q < graph.straddle_ptr[std::size_t(i) + 1]; ++q) {
+      for (int r = 0; r < D; ++r) se[r] += buf[std::size_t(q) * D + std::size_t(r)];
+      if (with_mass) mass += buf_mass[q];
+    }
+    for (int r = 0; r < D; ++r) eta[e * D + std::size_t(r)] = se[r];
+    if (with_mass) edge_mass[e] = mass;
+  }
   double* norm_out = eg.eta_norm.data();
 #pragma omp parallel for schedule(static)
   for (long e = 0; e < ne; ++e) {
-    double eta[D] = {}, mass = 0.0;
-    for (int q = ptr[e]; q < ptr[e + 1]; ++q) {
-      const double* se = slot_eta + std::size_t(q) * D;
-      for (int r = 0; r < D; ++r) eta[r] += se[r];
-      if (with_mass) mass += measure[unsigned(eslot[q]) / np] * cm;
-    }
     double n2 = 0.0;
-    for (int r = 0; r < D; ++r) eta_out[e * D + r] = eta[r], n2 += eta[r] * eta[r];
+    for (int r = 0; r < D; ++r) n2 += eta[e * D + r] * eta[e * D + r];
     norm_out[e] = std::sqrt(n2);
-    if (with_mass) eg.edge_mass[std::size_t(e)] = mass;
   }
   if (with_mass) {
     eg.mass_diag.resize(std::size_t(nd));

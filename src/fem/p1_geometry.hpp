@@ -27,8 +27,9 @@ struct CellGeometry {
   double min_measure = 0.0;
   long min_cell = -1;           // the cell of smallest measure
   std::vector<double> rate;     // d/dt (|c| / (d+1)) per cell (only from the overload with v)
-  std::vector<double> slot_eta; // dim per cell pair slot: that cell's part of eta, stored at the
-                                // slot's position in the edge CSR (moving_geometry only)
+  // moving_geometry only: the terms of the edges that straddle cell blocks (EdgeGraph::slot_code):
+  // dim per slot of eta, one of the edge mass, at the slot's position in straddle_ptr.
+  std::vector<double> slot_eta, slot_mass;
 };
 
 struct EdgeGeometry {
@@ -50,10 +51,11 @@ void edge_geometry(const SimplexMesh& m, const EdgeGraph& graph, const CellGeome
 // What a moving mesh needs per step, without shape-function gradients (g.grad is left empty):
 // g.measure, g.min_measure/min_cell and g.rate, and eta, eta_norm (with `mass` also the mass
 // terms) of edge_geometry, equal to cell_geometry + edge_geometry to round-off. It uses
-// |c| grad(phi_a) = cofactors of the Jacobian / d! (no division): the cell pass writes each
-// pair slot's part of eta, |c| (grad(phi_a) - grad(phi_b)) / (2 (d+1)) with the slot's sign,
-// so that the edge pass adds dim contiguous numbers per slot instead of re-reading the cell's
-// gradients and measure (half of a deforming residual was this geometry; README of the model).
+// |c| grad(phi_a) = cofactors of the Jacobian / d! (no division), two cells per SSE2 register;
+// the cell pass adds each pair slot's part of eta, |c| (grad(phi_a) - grad(phi_b)) / (2 (d+1))
+// with the slot's sign, straight into its edge (in the edges' own slot order: EdgeGraph's cell
+// blocks), so that no per-slot array is written and read back but for the few edges that
+// straddle two blocks (half of a deforming residual was this geometry; README of the model).
 void moving_geometry(const SimplexMesh& m, const EdgeGraph& graph, const std::vector<double>& x,
                      const std::vector<double>& v, CellGeometry& g, EdgeGeometry& eg, bool mass);
 // Outward face normals scaled by the face measure (dim per boundary face).

@@ -94,8 +94,10 @@ void compare_geometry_paths(EulerSetup& s, int evals) {
     if (k > 0) ta += c1 - c0, tb += c2 - c1;  // the first pair warms the caches and allocates
   }
   const double n = double(mesh.num_nodes()) * evals;
-  std::printf("  deforming geometry, 1 thread, cpu: gradients + edge pass %.3f us/node, moving_geometry %.3f (ratio %.2f)\n",
-              1e6 * ta / n, 1e6 * tb / n, tb / ta);
+  std::printf("  deforming geometry, 1 thread, cpu: gradients + edge pass %.3f us/node, moving_geometry %.3f (ratio %.2f); "
+              "%.1f %% of the edges straddle two blocks of %d cells\n",
+              1e6 * ta / n, 1e6 * tb / n, tb / ta, 100.0 * double(g.straddle_edge.size()) / double(g.num_edges()),
+              g.cell_block);
 }
 
 void bench(const std::string& label, fem::SimplexMesh mesh, bool box, int evals) {

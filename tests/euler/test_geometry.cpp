@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <numeric>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include "fem/edge_graph.hpp"
 #include "fem/gmsh_simplex.hpp"
 #include "fem/p1_geometry.hpp"
@@ -187,6 +191,63 @@ TEST_P(Geometry, MovingGeometryEqualsTheGradientPath) {
   EXPECT_LT(cb.min_measure, 0.0);
   EXPECT_EQ(ca.min_cell, cb.min_cell);
   EXPECT_NEAR(ca.min_measure, cb.min_measure, 1e-14);
+}
+
+// moving_geometry adds each slot's term straight into its edge when the edge lies in one cell
+// block, else through the straddling edges' buffer (EdgeGraph::set_cell_blocks): any block size
+// and thread count must give the same bits, on an odd number of cells (the last two-cell batch
+// holds one cell). One interior cell is dropped from the box (no boundary face is its own).
+TEST_P(Geometry, MovingGeometryDoesNotDependOnCellBlocksOrThreads) {
+  const int d = GetParam(), k = d + 1;
+  SimplexMesh m = jittered(d);
+  auto on_boundary = [&](int node) {
+    for (int r = 0; r < d; ++r) {
+      const double u = m.x[std::size_t(node * d + r)];
+      if (u == 0.0 || u == (std::array<double, 3>{2.0, 1.5, 1.0})[std::size_t(r)]) return true;
+    }
+    return false;
+  };
+  std::size_t drop = m.num_cells();
+  for (std::size_t c = 0; c < m.num_cells() && drop == m.num_cells(); ++c) {
+    bool inside = true;
+    for (int a = 0; a < k; ++a) inside = inside && !on_boundary(m.cell(c)[a]);
+    if (inside) drop = c;
+  }
+  ASSERT_LT(drop, m.num_cells()) << "no interior cell";
+  m.cells.erase(m.cells.begin() + std::ptrdiff_t(drop * std::size_t(k)), m.cells.begin() + std::ptrdiff_t((drop + 1) * std::size_t(k)));
+  ASSERT_EQ(m.num_cells() % 2, 1u);
+  EdgeGraph g = build_edge_graph(m);
+  std::vector<double> x(m.x), v(m.x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] += 0.03 * std::sin(double(i)), v[i] = std::cos(2.0 * double(i));
+  CellGeometry c0;
+  EdgeGeometry e0;
+  moving_geometry(m, g, x, v, c0, e0, true);  // the default block: the whole mesh is one block
+  ASSERT_TRUE(g.straddle_edge.empty());
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+#endif
+  for (int block : {2, 6, 40})
+    for (int threads : {1, 2}) {
+      set_cell_blocks(g, block);
+      EXPECT_FALSE(g.straddle_edge.empty()) << block;
+#ifdef _OPENMP
+      omp_set_num_threads(threads);
+#endif
+      CellGeometry c1;
+      EdgeGeometry e1;
+      moving_geometry(m, g, x, v, c1, e1, true);
+      EXPECT_EQ(c1.measure, c0.measure) << block << " " << threads;
+      EXPECT_EQ(c1.rate, c0.rate) << block << " " << threads;
+      EXPECT_EQ(c1.min_cell, c0.min_cell) << block << " " << threads;
+      EXPECT_EQ(e1.eta, e0.eta) << block << " " << threads;
+      EXPECT_EQ(e1.eta_norm, e0.eta_norm) << block << " " << threads;
+      EXPECT_EQ(e1.edge_mass, e0.edge_mass) << block << " " << threads;
+      EXPECT_EQ(e1.lumped, e0.lumped) << block << " " << threads;
+    }
+#ifdef _OPENMP
+  omp_set_num_threads(saved);
+#endif
+  EXPECT_THROW(set_cell_blocks(g, 3), std::invalid_argument);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dim, Geometry, ::testing::Values(2, 3));
