@@ -105,17 +105,24 @@ TEST(NeutralPoint, PencilSeparatesTwoBeatingModes) {
   EXPECT_THROW((void)fit_growth_pencil(t, x, 0.03, 8), dela::InputError);
 }
 
+// The search of lambda on the strip case, from [lo, hi], on the history W after the faster-decaying
+// root of the pair (~e^{-g t}, g = 5.3) is gone.
+NeutralPointSpec strip_search(double lo, double hi) {
+  NeutralPointSpec s;
+  s.case_file = kCase;
+  s.parameter = "modal_vk.lambda";
+  s.lo = lo, s.hi = hi;
+  s.history = "W";
+  s.settle = 1.5;
+  s.rel_tol = 1e-6;
+  return s;
+}
+
 TEST(NeutralPoint, PencilFindsTheOnsetFromBelowTheCoalescence) {
   // From [270, 290]: at 270 both roots of the strip decay at -g/2 and beat, which the extrema
   // fit gets wrong (-1.56 against -2.60, README.md); the pencil gets the rate of the least
   // stable root at every run and the same root.
-  NeutralPointSpec s;
-  s.case_file = kCase;
-  s.parameter = "modal_vk.lambda";
-  s.lo = 270, s.hi = 290;
-  s.history = "W";
-  s.settle = 1.5;
-  s.rel_tol = 1e-6;
+  NeutralPointSpec s = strip_search(270, 290);
   s.fit = "pencil";
   s.overrides = {"run.output_dt=0.01"};  // 22 samples a period: the pencil's SVD costs samples cubed
   const NeutralPointResult r = neutral_point(s);
@@ -127,16 +134,10 @@ TEST(NeutralPoint, PencilFindsTheOnsetFromBelowTheCoalescence) {
 TEST(NeutralPoint, FindsTheClosedFormFlutterOnsetOfTheDampedTwoModeStrip) {
   const double exact = lambda_flutter(0.1);
   ASSERT_NEAR(exact, 279.8466, 1e-4);
-  NeutralPointSpec s;
-  s.case_file = kCase;
-  s.parameter = "modal_vk.lambda";
   // Both unstable: the bracket must be widened downwards once (to 278). Below the coalescence
   // (273.96) both roots decay at -g/2 and the beating pair defeats a one-rate fit: not used.
-  s.lo = 280.5, s.hi = 283;
-  s.history = "W";
+  NeutralPointSpec s = strip_search(280.5, 283);
   s.cycles = 4;
-  s.settle = 1.5;  // the faster-decaying root of the pair (~e^{-g t}, g = 5.3) is gone
-  s.rel_tol = 1e-6;
   const NeutralPointResult r = neutral_point(s);
   ASSERT_TRUE(std::isfinite(r.root)) << r.status;
   EXPECT_EQ(r.status, "converged");
