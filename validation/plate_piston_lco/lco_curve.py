@@ -15,7 +15,7 @@ Read from the runs' own summary.json (piston_theory.lco_compare; lambda from cas
        25, rising (branch B) and falling from 1200 (branch A and the upper family), probe 0.75a
        (0.75a amplitude and frequency only); LOGS/lco_modal1000/p0.75, p0.5: 16x5, 900 -> 1000.
        LOGS/s10/h18 (session 10, all from rest, SDIRK 4e-3 + KLU, t = 30 s): rest_1100/out and
-       rest_1200/out (16/20/24); lambda = 1000 from rest_1000 (16, 20), lco_1000_24 (24, from
+       rest_1200/out (16/20/24) with rest28_1100/out, rest28_1200/out (28); lambda = 1000 from rest_1000 (16, 20), lco_1000_24 (24, from
        the settled 900 cycle: the same cycle as from rest, README) and rest28_1000 (28),
        measured from the histories by history_limits.py; modal_<lambda>_0.75 / _0.5: modal 16x5
        from the case's 0.1 h start at 1100, 1200.
@@ -78,7 +78,10 @@ def main(png, logs):
                                     (os.path.join(s10, "rest_1000", "out", "runs"), 20),
                                     (os.path.join(logs, "lco_1000_24", "out", "runs"), 24),
                                     (os.path.join(s10, "rest28_1000", "out", "runs"), 28)]))
-    fe += [fe_run(os.path.join(s10, f"rest_{lam}", "out")) for lam in (1100, 1200)]
+    for lam in (1100, 1200):
+        runs = [(os.path.join(s10, f"rest_{lam}", "out", "runs"), n) for n in (16, 20, 24)]
+        fe.append(fe_histories(float(lam), runs))
+        fe.append(fe_histories(float(lam), runs[1:] + [(os.path.join(s10, f"rest28_{lam}", "out", "runs"), 28)]))
     fe800 = (800.0, {8: (1.1183, 0.4862, 53.81), 12: (1.0785, 0.4380, 54.80),
                      16: (1.0615, 0.4206, 55.14)}, None, "8/12/16")
     fe.append(fe800)
