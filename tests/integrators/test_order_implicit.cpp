@@ -96,6 +96,8 @@ TEST(ImplicitPath, JacobianEveryAndPredictorReachTheNewtonIteration) {
   ASSERT_EQ(every.stats.steps, 20);
   EXPECT_LT(ref.stats.jac_evals, ref.stats.steps);
   EXPECT_GE(every.stats.jac_evals, every.stats.steps);
+  // The predictor reaches ARKODE: a different first guess takes a different Newton path.
+  EXPECT_NE(pred.stats.newton_iters, ref.stats.newton_iters);
   for (std::size_t i = 0; i < ref.final_state.size(); ++i) {
     EXPECT_NEAR(every.final_state[i], ref.final_state[i], 1e-9);
     EXPECT_NEAR(pred.final_state[i], ref.final_state[i], 1e-9);
