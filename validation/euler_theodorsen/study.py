@@ -13,7 +13,15 @@
   /usr/bin/python3 study.py plot results.csv theodorsen_k.png     |CL|/A and phase against k
 
 Run names (collect) are free; the columns come from the configuration: motion, h, cfl, the far
-field (x_down), M and the harmonic n (k = n omega b / U with b = 1/2).
+field (x_down of the rectangle, r_far of the annulus, 0 without one), the section thickness tc,
+the fit window's start, M and the harmonic n (k = n omega b / U with b = 1/2).
+
+Two families of runs: `results.csv` (sessions 7-10: the rectangle far field of diamond.geo, the
+fit a quarter period after the start) and `results_annulus.csv` (session 11 on, the rows' case:
+diamond_annulus.geo with r_far = 120, the fit one base period after the start). Give
+`--family rect` to the table, reference and plot commands for the first; the default is the
+annulus family, whose budget takes its far-field item from r_far = 240, its thickness item from
+the 0.5 % diamond and its start-transient item from start_transient.csv.
 """
 import csv
 import json
@@ -23,7 +31,21 @@ import sys
 
 import theodorsen
 
-COLS = ["run", "motion", "h", "cfl", "x_down", "mach", "harmonics", "n", "k", "gain", "phase_deg"]
+COLS = ["run", "motion", "h", "cfl", "x_down", "r_far", "tc", "fit_start", "mach", "harmonics", "n", "k", "gain",
+        "phase_deg"]
+
+# The rows' family: what base() selects unless told otherwise (main() sets it from --family).
+FAMILIES = {"rect": dict(x_down=15.0, r_far=0.0, tc=0.02, fit_start=52.36),
+            "annulus": dict(x_down=15.0, r_far=120.0, tc=0.02, fit_start=261.8)}
+FAMILY = dict(FAMILIES["annulus"], name="annulus")
+# The larger far field each family compares with (the far-field item), and its caption.
+FAR = {"rect": ({"x_down": 30.0}, "x_down = 15 (a) against 30 (b), x_up and y_side doubled"),
+       "annulus": ({"r_far": 240.0}, "annulus r_far = 120 (a) against 240 (b)")}
+
+
+def family_caption():
+    return ("far field x_down = 15, fit after t = 52.4" if FAMILY["name"] == "rect"
+            else "annulus far field r_far = 120, fit after t = 261.8")
 
 
 def read_cfg(path):
@@ -47,7 +69,7 @@ def collect(root):
             continue
         s, c = json.load(open(os.path.join(d, "summary.json"))), read_cfg(os.path.join(d, "case_used.cfg"))
         mach, omega = float(c["euler.mach"]), float(c["euler.motion_omega"])
-        numbers = dict(kv.strip().split("=") for kv in c["euler_mesh.numbers"].split(","))
+        numbers = dict(kv.strip().split("=") for kv in c["euler_mesh.numbers"].strip("\"").split(","))
         harm = [float(v) for v in c.get("euler.motion_harmonics", "1").split(",")]
         for n in harm:
             key = f"CL_h{n:g}_"
@@ -55,14 +77,18 @@ def collect(root):
                 continue
             k = n * omega * 0.5 / mach
             w.writerow([name, c["euler.motion"], c["euler_mesh.h"], c.get("integrator.cfl", "1"), numbers["x_down"],
+                        numbers.get("r_far", "0"), numbers.get("tc", "0.02"), c["euler_transient.fit_start"],
                         mach, len(harm), f"{n:g}", f"{k:.6g}", f"{s[key + 'gain']:.6f}", f"{s[key + 'phase_deg']:.4f}"])
 
 
 def load(path):
     rows = list(csv.DictReader(open(path)))
     for r in rows:
-        for k in ("h", "cfl", "x_down", "mach", "k", "gain", "phase_deg"):
+        for k, default in (("r_far", "0"), ("tc", "0.02"), ("fit_start", "52.36")):  # files before session 11
+            r.setdefault(k, default)
+        for k in ("h", "cfl", "x_down", "r_far", "tc", "fit_start", "mach", "k", "gain", "phase_deg"):
             r[k] = float(r[k])
+        r["fit_start"] = round(r["fit_start"], 2)
         r["harmonics"] = int(r["harmonics"])
     return rows
 
@@ -85,8 +111,8 @@ def possio(motion, k):
 
 
 def base(rows, motion, **kw):
-    """Rows of the multi-harmonic M 0.3 runs at CFL 1 and the standard far field, unless kw says."""
-    want = dict(cfl=1.0, x_down=15.0, mach=0.3, harmonics=5)
+    """Rows of the multi-harmonic M 0.3 runs at CFL 1 of the rows' family (FAMILY), unless kw says."""
+    want = dict(cfl=1.0, mach=0.3, harmonics=5, **{a: v for a, v in FAMILY.items() if a != "name"})
     want.update(kw)
     return [r for r in rows if r["motion"] == motion and all(r[a] == v for a, v in want.items())]
 
@@ -112,7 +138,7 @@ def mesh_table(rows, motion):
     ks = sorted({r["k"] for r in data})
     get = lambda h, k, q: next(r[q] for r in data if r["h"] == h and abs(r["k"] - k) < 1e-9)  # noqa: E731
     unit = "per rad" if motion == "pitch" else "per unit h0, c = 1"
-    print(f"\n**{motion}** (|CL|/A {unit}; phase: lead of CL over the motion, deg; M 0.3, CFL 1, far field x_down = 15)\n")
+    print(f"\n**{motion}** (|CL|/A {unit}; phase: lead of CL over the motion, deg; M 0.3, CFL 1, {family_caption()})\n")
     head = "| k | Theodorsen/β |" + "".join(f" h = {h:.3g} |" for h in hs) + " order | Richardson | err. of finest |"
     print(head)
     print("|" + "---|" * (head.count("|") - 1))
@@ -170,7 +196,9 @@ def table(path):
         if base(rows, motion):
             mesh_table(rows, motion)
         pair_table(rows, motion, "Time step, CFL 1 (a) against CFL 2 (b)", {}, {"cfl": 2.0})
-        pair_table(rows, motion, "Far field, x_down = 15 (a) against 30 (b)", {}, {"x_down": 30.0})
+        pair_table(rows, motion, "Far field, " + FAR[FAMILY["name"]][1], {}, FAR[FAMILY["name"]][0])
+        if FAMILY["name"] == "annulus":
+            pair_table(rows, motion, "Thickness, 2 % (a) against 0.5 % diamond (b)", {}, {"tc": 0.005})
         single = {"harmonics": 1}
         pair_table(rows, motion, "Five harmonics at once (a) against the single harmonic k = 0.5 (b)", {}, single)
         mach_table(rows, motion)
@@ -187,15 +215,21 @@ def budget(rows, motion, k, q, h_row=2.0, compressible=True):
       mesh       |f(h_row) - f_inf|, f_inf the Richardson limit of the three finest meshes
                  (refined by sqrt 2) with their observed order if monotone with 0.5 <= p <= 4,
                  else at first order from the finest pair (richardson());
-      far field  |f(x_down = 30) - f(x_down = 15)| on the row's mesh (the same motion, else pitch),
-                 else at h = 2.83;
+      far field  the change to the larger far field (FAR: rectangle x_down 15 -> 30, annulus r_far
+                 120 -> 240) on the row's mesh (the same motion, else pitch), else at h = 2.83;
       time step  |f(CFL 2) - f(CFL 1)| at h = 4 (a bound of the CFL 1 error for any order >= 1);
       PG         (only against Theodorsen x 1/beta, compressible=False; the rows use the Possio
                  reference, which carries the Mach dependence itself) the Prandtl-Glauert error at M 0.3: the change of beta f between M 0.15 and 0.3
                  at k = 0.5 (h = 2.83, one harmonic) divided by 1 - (0.15/0.3)^2 (error ~ M^2),
                  scaled by k / 0.5 (it grows with k M^2);
       harmonics  |one harmonic - five harmonics| at k = 0.5, h = 2.83 (cross terms, start transient);
-      thickness  the 2 % section against the flat plate: 1.5 % on the amplitude (0.77 t/c), 0 on phase."""
+      thickness  the 2 % section against the flat plate of the reference. Rectangle family: 1.5 % on the
+                 amplitude (0.77 t/c), 0 on the phase. Annulus family: measured, the 2 % and 0.5 %
+                 diamonds on the row's mesh extrapolated linearly in t/c to the plate,
+                 |f(0.005) - f(0.02)| 0.02 / 0.015 (a new section is a new mesh, so this holds
+                 the mesh scatter too);
+      start      the start transient left in the window (start_transient.csv, linear theory: the
+                 Wagner tail), annulus family."""
     rel = q == "gain"
     d = lambda a, b: abs(a / b - 1) if rel else abs(a - b)  # noqa: E731
     items = []
@@ -205,7 +239,7 @@ def budget(rows, motion, k, q, h_row=2.0, compressible=True):
     p, lim, _ = richardson(f[-3:], hs[-2] / hs[-1])
     items.append((f"mesh ({'order %.2f' % p if p is not None else 'first order'} from h = "
                   + ", ".join(f"{h:.3g}" for h in hs[-3:]) + ")", d(f[i], lim)))
-    far = [(m, h, pick(rows, m, h, k, q, x_down=30.0), pick(rows, m, h, k, q))
+    far = [(m, h, pick(rows, m, h, k, q, **FAR[FAMILY["name"]][0]), pick(rows, m, h, k, q))
            for m, h in ((motion, h_row), ("pitch", h_row), (motion, 2.828427))]
     far = [x for x in far if x[2] is not None and x[3] is not None]
     if far:
@@ -216,24 +250,40 @@ def budget(rows, motion, k, q, h_row=2.0, compressible=True):
         items.append(("time step" + ("" if dt[0][0] == motion else " (pitch)"), d(dt[0][1], dt[0][2])))
     hf = 2.828427  # the Mach and single-harmonic runs
     one = lambda M: pick(rows, motion, hf, 0.5, q, mach=M, harmonics=1)  # noqa: E731
-    if one(0.15) is not None and one(0.3) is not None:
+    if one(0.15) is not None and one(0.3) is not None and not compressible:
         if rel:
             e = abs(math.sqrt(1 - 0.09) * one(0.3) / (math.sqrt(1 - 0.0225) * one(0.15)) - 1)
         else:
             e = abs(one(0.3) - one(0.15))
-        if not compressible:
-            items.append(("Prandtl-Glauert", e / 0.75 * k / 0.5))
-        multi = pick(rows, motion, hf, 0.5, q)
-        if multi is not None:
-            items.append(("harmonics", d(one(0.3), multi)))
-    items.append(("thickness", 0.015 if rel else 0.0))
+        items.append(("Prandtl-Glauert", e / 0.75 * k / 0.5))
+    multi = pick(rows, motion, hf, 0.5, q)
+    if one(0.3) is not None and multi is not None:
+        items.append(("harmonics", d(one(0.3), multi)))
+    if FAMILY["name"] == "rect":
+        items.append(("thickness", 0.015 if rel else 0.0))
+        return items
+    thin, thick = pick(rows, motion, h_row, k, q, tc=0.005), pick(rows, motion, h_row, k, q)
+    items.append(("thickness (2 % and 0.5 % to the plate)", d(thin, thick) * 0.02 / 0.015))
+    items.append(("start transient (Wagner tail, start_transient.py)", start_transient(motion, k, q, FAMILY["fit_start"])))
     return items
 
 
-# The low-k phase lag of README.md (what is left of it against the Possio reference): these rows are
-# marked known_discrepancy when the h = 2 result misses its tolerance (and only then, since a
-# marked row that passes fails the validation).
-KNOWN = {("phase_deg", 0.05), ("phase_deg", 0.1)}
+START = os.path.join(os.path.dirname(os.path.abspath(__file__)), "start_transient.csv")
+
+
+def start_transient(motion, k, q, fit_start):
+    """|bias| the start leaves in the fit (linear theory), from start_transient.csv
+    (`/usr/bin/python3 start_transient.py > start_transient.csv`)."""
+    for r in csv.DictReader(line for line in open(START) if not line.startswith("#")):
+        if r["motion"] == motion and abs(float(r["k"]) - k) < 1e-9 and abs(float(r["fit_start"]) - fit_start) < 0.01:
+            return abs(float(r["gain_bias_rel" if q == "gain" else "phase_bias_deg"]))
+    raise KeyError(f"{START}: no row for {motion} k = {k} fit_start = {fit_start}")
+
+
+# Rows marked known_discrepancy when the h = 2 result misses its tolerance (and only then, since a
+# marked row that passes fails the validation). Empty since session 11: the low-k phase lag of
+# sessions 7-10 was the start transient and the outer boundary (README.md, "Session 11").
+KNOWN = set()
 
 
 def reference(path):
@@ -259,16 +309,15 @@ def reference(path):
                     if q == "gain" else ("phase of CL ahead of alpha" if motion == "pitch" else "phase of CL ahead of h (h down)")
                 src = (f"2 % diamond, M 0.3, mesh h = 2, {motion} with harmonics k = 0.05 0.1 0.2 0.3 0.5 at once "
                        f"(motion_harmonics n = 1 2 4 6 10, omega = 0.03): {what} at k = {k:g} (n = {n}), first harmonic of "
-                       f"CL over one period 2 pi / omega after t = 52.4")
+                       f"CL over one period 2 pi / omega after t = {FAMILY['fit_start']:g}"
+                       + (", annulus far field r_far = 120 chords" if FAMILY["name"] == "annulus" else ""))
                 reason = "budget: " + "; ".join(f"{name} {fmt(v)}" for name, v in items) + \
-                    f"; sum {fmt(sum(v for _, v in items))} (README.md: the mesh, time-step, far-field and Mach studies)"
+                    f"; sum {fmt(sum(v for _, v in items))} (README.md: the mesh, time-step, far-field, thickness and start studies)"
                 got = pick(rows, motion, 2.0, k, q)
                 err = abs(got / pub - 1) if ttype == "rel" else abs(got - pub)
                 status = "known_discrepancy" if (q, k) in KNOWN and err > tol else ""
                 if status:
-                    reason += ("; KNOWN: a residual low-k lag of ~1 deg after the compressible (Possio) "
-                               "reference, shared by pitch and plunge; the fixed-near-field far-field family "
-                               "that would isolate the boundary did not finish (README.md)")
+                    reason += "; KNOWN: misses its budget (README.md)"
                 w.writerow([f"CL_h{n}_{q}", cfg, "", f"{pub:.5f}" if q == "gain" else f"{pub:.3f}", units,
                             f"{tol:.4g}", ttype, src, cite, reason, status])
 
@@ -313,15 +362,17 @@ def plot(path, png):
             axes[0][j].plot([r["k"] for r in sel], [r["gain"] for r in sel], st, ms=5, label=f"Euler h = {h:.3g}")
             axes[1][j].plot([r["k"] for r in sel], [r["phase_deg"] for r in sel], st, ms=5, label=f"Euler h = {h:.3g}")
             del n
-        for h, st in zip(sorted({r["h"] for r in base(rows, motion, x_down=30.0)}, reverse=True), ("x", "+")):
-            far = sorted((r for r in base(rows, motion, x_down=30.0) if r["h"] == h), key=lambda r: r["k"])
-            axes[0][j].plot([r["k"] for r in far], [r["gain"] for r in far], st, ms=9, label=f"far field ×2, h = {h:.3g}")
-            axes[1][j].plot([r["k"] for r in far], [r["phase_deg"] for r in far], st, ms=9, label=f"far field ×2, h = {h:.3g}")
+        big = FAR[FAMILY["name"]][0]
+        for h, st in zip(sorted({r["h"] for r in base(rows, motion, **big)}, reverse=True), ("x", "+")):
+            far = sorted((r for r in base(rows, motion, **big) if r["h"] == h), key=lambda r: r["k"])
+            axes[0][j].plot([r["k"] for r in far], [r["gain"] for r in far], st, ms=9, label=f"{'far field ×2' if FAMILY['name'] == 'rect' else 'r_far = 240'}, h = {h:.3g}")
+            axes[1][j].plot([r["k"] for r in far], [r["phase_deg"] for r in far], st, ms=9, label=f"{'far field ×2' if FAMILY['name'] == 'rect' else 'r_far = 240'}, h = {h:.3g}")
         unit = "|CL| / α₀  [1/rad]" if motion == "pitch" else "|CL| / h₀  [1/chord]"
         axes[0][j].set_ylabel(unit)
         axes[1][j].set_ylabel("phase of CL ahead of the motion  [deg]")
         axes[1][j].set_xlabel("reduced frequency k = ω b / U")
-        axes[0][j].set_title(f"{motion}, 2 % diamond, M 0.3" + (" (about mid-chord)" if motion == "pitch" else " (h down)"))
+        axes[0][j].set_title(f"{motion}, 2 % diamond, M 0.3" + (" (about mid-chord)" if motion == "pitch" else " (h down)")
+                            + ("" if FAMILY["name"] == "rect" else ", annulus r_far = 120"), fontsize=10)
         for a in (axes[0][j], axes[1][j]):
             a.grid(True, alpha=0.3)
             a.legend(fontsize=8)
@@ -330,6 +381,12 @@ def plot(path, png):
 
 
 if __name__ == "__main__":
+    if "--family" in sys.argv:
+        i = sys.argv.index("--family")
+        name = sys.argv[i + 1]
+        FAMILY.clear()
+        FAMILY.update(FAMILIES[name], name=name)
+        del sys.argv[i:i + 2]
     cmd = sys.argv[1] if len(sys.argv) > 1 else ""
     if cmd == "collect":
         collect(sys.argv[2])
