@@ -1,16 +1,16 @@
 #!/usr/bin/env python3
 """Mesh, time-step, far-field and Mach study of the Theodorsen cases (README.md).
 
-  python3 study.py collect RUNS_DIR > results.csv    one row per run and harmonic, from each run's
+  python3 study.py collect RUNS_DIR > results_annulus.csv    one row per run and harmonic, from each run's
                                                      summary.json and case_used.cfg
-  python3 study.py table results.csv                 Markdown tables: the mesh sequence against
+  python3 study.py table results_annulus.csv         Markdown tables: the mesh sequence against
                                                      Theodorsen x 1/beta, observed order,
                                                      Richardson limit, and the other studies
-  python3 study.py reference results.csv > reference.csv    the rows for `dela validate` (the
+  python3 study.py reference results_annulus.csv > reference.csv    the rows for `dela validate` (the
                                                      h = 2 mesh of the case files) with the
                                                      tolerance budget of each (budget() below)
-  python3 study.py check results.csv reference.csv   the rows against the h = 2 runs (Markdown)
-  /usr/bin/python3 study.py plot results.csv theodorsen_k.png     |CL|/A and phase against k
+  python3 study.py check results_annulus.csv reference.csv   the rows against the h = 2 runs (Markdown)
+  /usr/bin/python3 study.py plot results_annulus.csv theodorsen_k.png     |CL|/A and phase against k
 
 Run names (collect) are free; the columns come from the configuration: motion, h, cfl, the far
 field (x_down of the rectangle, r_far of the annulus, 0 without one), the section thickness tc,

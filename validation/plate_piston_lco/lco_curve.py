@@ -19,8 +19,10 @@ Read from the runs' own summary.json (piston_theory.lco_compare; lambda from cas
        the settled 900 cycle: the same cycle as from rest, README) and rest28_1000 (28),
        measured from the histories by history_limits.py; modal_<lambda>_0.75 / _0.5: modal 16x5
        from the case's 0.1 h start at 1100, 1200.
-lambda = 800 has no run folder (session 5); its FE meshes and modal value are the README's
-"Convergence" table. The modal 16x5 values at 600, 700, 900 are the reference.csv rows.
+       LOGS/s11/h18 (session 11, same settings): rest32_1000/out, rest32_1200/out (32) and
+       rest36_1200/out (36); curve_800/out (lco_curve.cfg at 800, 8/12/16, t = 30 s, ERK) and
+       modal_800_16_0.75 / _0.5 (modal 16x5 at 800).
+The modal 16x5 values at 600, 700, 900 are the reference.csv rows.
 """
 import json
 import math
@@ -74,19 +76,27 @@ def main(png, logs):
     fe = [fe_run(os.path.join(logs, d, "out")) for d in
           ("lco_600", "lco_700", "lco_900", "lco_900_20", "lco_900_24", "lco_1000", "lco_1000_24")]
     s10 = os.path.join(logs, "s10", "h18")
-    fe.append(fe_histories(1000.0, [(os.path.join(s10, "rest_1000", "out", "runs"), 16),
-                                    (os.path.join(s10, "rest_1000", "out", "runs"), 20),
-                                    (os.path.join(logs, "lco_1000_24", "out", "runs"), 24),
-                                    (os.path.join(s10, "rest28_1000", "out", "runs"), 28)]))
+    s11 = os.path.join(logs, "s11", "h18")
+    r1000 = [(os.path.join(s10, "rest_1000", "out", "runs"), 16),
+             (os.path.join(s10, "rest_1000", "out", "runs"), 20),
+             (os.path.join(logs, "lco_1000_24", "out", "runs"), 24),
+             (os.path.join(s10, "rest28_1000", "out", "runs"), 28),
+             (os.path.join(s11, "rest32_1000", "out", "runs"), 32)]
+    fe.append(fe_histories(1000.0, r1000[:4]))
+    fe.append(fe_histories(1000.0, r1000[1:]))
     for lam in (1100, 1200):
         runs = [(os.path.join(s10, f"rest_{lam}", "out", "runs"), n) for n in (16, 20, 24)]
-        fe.append(fe_histories(float(lam), runs))
-        fe.append(fe_histories(float(lam), runs[1:] + [(os.path.join(s10, f"rest28_{lam}", "out", "runs"), 28)]))
-    fe800 = (800.0, {8: (1.1183, 0.4862, 53.81), 12: (1.0785, 0.4380, 54.80),
-                     16: (1.0615, 0.4206, 55.14)}, None, "8/12/16")
-    fe.append(fe800)
+        runs.append((os.path.join(s10, f"rest28_{lam}", "out", "runs"), 28))
+        if lam == 1200:
+            runs += [(os.path.join(s11, f"rest{n}_{lam}", "out", "runs"), n) for n in (32, 36)]
+        for i in range(len(runs) - 2):
+            fe.append(fe_histories(float(lam), runs[i:i + 3]))
+    fe.append(fe_run(os.path.join(s11, "curve_800", "out")))
     modal16 = {600: (0.581977, 0.217913, 47.0484), 700: (0.846074, 0.321672, 51.4356),
-               800: (1.0358, 0.39676, 55.568), 900: (1.190425, 0.474387, 59.0775)}
+               900: (1.190425, 0.474387, 59.0775)}
+    a = json.load(open(os.path.join(s11, "modal_800_16_0.75", "summary.json")))
+    c = json.load(open(os.path.join(s11, "modal_800_16_0.5", "summary.json")))
+    modal16[800] = (a["half_range_probe"], c["half_range_probe"], a["frequency"])
     m75 = modal_steps(os.path.join(logs, "lco_modal1000", "p0.75"))
     m50 = modal_steps(os.path.join(logs, "lco_modal1000", "p0.5"))
     for (_, lam, a), (_, _, c) in zip(m75, m50):
@@ -112,13 +122,13 @@ def main(png, logs):
                     label="modal 12x5, falling from 1200 (branch A, upper family)")
             ax.plot([p[1] for p in fe8], [p[2][key] for p in fe8], "x:", color="tab:orange",
                     label="FE 8x8 chain 900 → 1200 → 900 (steps of 100)")
-        for n, col in zip((8, 12, 16, 20, 24, 28), (0.3, 0.42, 0.54, 0.66, 0.8, 0.95)):
+        for n, col in zip((8, 12, 16, 20, 24, 28, 32, 36), (0.25, 0.35, 0.45, 0.55, 0.65, 0.75, 0.87, 1.0)):
             pts = sorted({(l, v[n][q]) for l, v, _, _ in fe if n in v})
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], "o--", ms=4,
                         color=plt.cm.Blues(col), label=f"FE {n}x{n}x2")
         for seq, mk in (("8/12/16", "rx"), ("12/16/20", "m+"), ("16/20/24", "g*"),
-                        ("20/24/28", "c^")):
+                        ("20/24/28", "c^"), ("24/28/32", "yv"), ("28/32/36", "kP")):
             pts = sorted((l, lim[q]) for l, _, lim, s in fe if lim and s == seq)
             if pts:
                 ax.plot([p[0] for p in pts], [p[1] for p in pts], mk, ms=9, mew=2,
