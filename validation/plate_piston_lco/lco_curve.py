@@ -21,7 +21,8 @@ Read from the runs' own summary.json (piston_theory.lco_compare; lambda from cas
        from the case's 0.1 h start at 1100, 1200.
        LOGS/s11/h18 (session 11, same settings): rest32_1000/out, rest32_1200/out (32) and
        rest36_1200/out (36); curve_800/out (lco_curve.cfg at 800, 8/12/16, t = 30 s, ERK) and
-       modal_800_16_0.75 / _0.5 (modal 16x5 at 800).
+       modal_800_16_0.75 / _0.5 (modal 16x5 at 800); modes/l1200_x20_ys4_0.75 / _0.5 (modal 20x7, spanwise
+       modes 1, 3, 5, 7, at 1200: the reference of the 1200 rows).
 The modal 16x5 values at 600, 700, 900 are the reference.csv rows.
 """
 import json
@@ -105,6 +106,9 @@ def main(png, logs):
         a = json.load(open(os.path.join(s10, f"modal_{lam}_0.75", "summary.json")))
         c = json.load(open(os.path.join(s10, f"modal_{lam}_0.5", "summary.json")))
         modal16[lam] = (a["half_range_probe"], c["half_range_probe"], a["frequency"])
+    a = json.load(open(os.path.join(s11, "modes", "l1200_x20_ys4_0.75", "summary.json")))
+    c = json.load(open(os.path.join(s11, "modes", "l1200_x20_ys4_0.5", "summary.json")))
+    modal16[1200] = (a["half_range_probe"], c["half_range_probe"], a["frequency"])  # the 1200 rows' 20x7
     up = modal_steps(os.path.join(logs, "lco_branch", "modal12x5_fine_up"))
     down = modal_steps(os.path.join(logs, "lco_branch", "modal12x5_fine_down"))
     fe8 = fe_steps(os.path.join(logs, "lco_branch", "fe8"))
@@ -113,7 +117,7 @@ def main(png, logs):
     for q, ax in enumerate(axes):
         lam = sorted(modal16)
         ax.plot(lam, [modal16[l][q] for l in lam], "k-o", ms=5,
-                label="modal 16x5 (reference rows; 1000: branch B, 1100: A, 1200: from 0.1 h)")
+                label="modal 16x5 (reference rows; 1000: branch B, 1100: A, 1200: 20x7 from 0.1 h)")
         if q != 1:  # the 12x5 chains record the 0.75a probe only
             key = ("half_range_probe", None, "frequency")[q]
             ax.plot([p[1] for p in up], [p[2][key] for p in up], "-", color="0.35", lw=1,
