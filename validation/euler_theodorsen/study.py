@@ -24,6 +24,7 @@ annulus family, whose budget takes its far-field item from r_far = 240, its thic
 the 0.5 % diamond and its start-transient item from start_transient.csv.
 """
 import csv
+import functools
 import json
 import math
 import os
@@ -44,8 +45,9 @@ FAR = {"rect": ({"x_down": 30.0}, "x_down = 15 (a) against 30 (b), x_up and y_si
 
 
 def family_caption():
-    return ("far field x_down = 15, fit after t = 52.4" if FAMILY["name"] == "rect"
-            else "annulus far field r_far = 120, fit after t = 261.8")
+    far = (f"far field x_down = {FAMILY['x_down']:g}" if FAMILY["name"] == "rect"
+           else f"annulus far field r_far = {FAMILY['r_far']:g}")
+    return f"{far}, fit after t = {FAMILY['fit_start']:.1f}"
 
 
 def read_cfg(path):
@@ -101,10 +103,17 @@ def theory(motion, k, mach):
 POSSIO = os.path.join(os.path.dirname(os.path.abspath(__file__)), "possio_m03.csv")
 
 
+@functools.lru_cache(maxsize=None)
+def read_table(path):
+    """Rows of a CSV table ('#' lines skipped), read once per process."""
+    with open(path) as f:
+        return tuple(csv.DictReader(line for line in f if not line.startswith("#")))
+
+
 def possio(motion, k):
     """The compressible (Possio) lift at M 0.3 in dela's units, from possio_m03.csv
     (`/usr/bin/python3 possio.py --table 0.3 0.05,0.1,0.2,0.3,0.5 > possio_m03.csv`)."""
-    for r in csv.DictReader(open(POSSIO)):
+    for r in read_table(POSSIO):
         if r["motion"] == motion and abs(float(r["k"]) - k) < 1e-9:
             return float(r["gain"]), float(r["phase_deg"])
     raise KeyError(f"{POSSIO}: no row for {motion} k = {k}")
@@ -274,7 +283,7 @@ START = os.path.join(os.path.dirname(os.path.abspath(__file__)), "start_transien
 def start_transient(motion, k, q, fit_start):
     """|bias| the start leaves in the fit (linear theory), from start_transient.csv
     (`/usr/bin/python3 start_transient.py > start_transient.csv`)."""
-    for r in csv.DictReader(line for line in open(START) if not line.startswith("#")):
+    for r in read_table(START):
         if r["motion"] == motion and abs(float(r["k"]) - k) < 1e-9 and abs(float(r["fit_start"]) - fit_start) < 0.01:
             return abs(float(r["gain_bias_rel" if q == "gain" else "phase_bias_deg"]))
     raise KeyError(f"{START}: no row for {motion} k = {k} fit_start = {fit_start}")
