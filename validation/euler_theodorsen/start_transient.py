@@ -38,6 +38,9 @@ WEIGHTS = {"pitch": (1, 1, 1, 1, 1), "plunge": tuple(1.0 / n for n in HARMONICS)
 
 
 def theodorsen_c(k):
+    # theodorsen.theodorsen_c is the same function with quadrature Bessel functions (no scipy);
+    # the Wagner transform calls C(k) thousands of times, so scipy's Hankel functions are used
+    # here (the two agree to 3e-8 at k = 0.05 ... 1: the quadrature of theodorsen.py).
     if k < 1e-8:
         return 1.0 + 0.0j
     if k > 1e5:          # C -> 1/2 - i/(8k); the Hankel functions overflow beyond this
