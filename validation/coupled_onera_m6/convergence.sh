@@ -1,34 +1,39 @@
 #!/bin/bash
 # Convergence of the growth rate at one point (issue 14: three fluid meshes, three plate meshes,
-# three steps): the LINEAR plate at h/c_r = 0.025, rho_inf = 7.2579 (the density fit's run next
-# to the root, sigma ~ 0), each run 0.2 s of input/coupled_m6_coarse.cfg with one change; sigma of
+# three steps): the LINEAR plate at h/c_r = 0.025 and the case's rho_inf = 5.803 (the density fit
+# on fluid h = 3, sigma ~ 0), each run 0.2 s of input/coupled_m6_coarse.cfg (fluid h = 3, RK4 at
+# 6e-6 s, plate 6 x 12 x 2) with one change; sigma of
 # the dominant mode of the tip LE history after 0.03 s (matrix pencil, order 8:
 # ../coupled_panel/sweep.py modal_decay). A shift d sigma is a shift of the neutral density by
-# d sigma / 16.7 kg/m^3 (d sigma / d rho of the fit) or of the neutral thickness by
-# d sigma / 1.46e4 (d sigma / d(h/c_r) of the corotational search).
+# d sigma / 15.2 kg/m^3 (d sigma / d rho of the h = 3 fit) or of the neutral thickness by
+# d sigma / 1.2e4 (d sigma / d(h/c_r) of the h = 3 corotational search near its root).
+# (Sessions 10-11 centred it on h = 4 at rho_inf = 7.2579; those runs are: base_h4 =
+# --euler_mesh.h=4 --integrator.dt=8e-6 at that density, in README.md.)
 #   validation/coupled_onera_m6/convergence.sh OUT [RUN ...]
-# RUN: base fluid_h3 fluid_h2.5 plate_4x8 plate_8x16 dt_6e-6 dt_4e-6 (default all but fluid_h2.5);
-# finished runs (summary.json present) are not run again. One run at a time, one thread.
+# RUN: base fluid_h4 fluid_h2.5 plate_4x8 plate_8x16 dt_4e-6 dt_3e-6 (default all);
+# finished runs (summary.json present) are not run again. One run at a time, one thread. DELA
+# (default build/bin/dela) is the executable.
 mkdir -p "$1"
 out=$(cd "$1" && pwd); shift
-runs=${*:-base fluid_h3 plate_4x8 plate_8x16 dt_6e-6 dt_4e-6}
+runs=${*:-base fluid_h4 fluid_h2.5 plate_4x8 plate_8x16 dt_4e-6 dt_3e-6}
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
+dela=${DELA:-$root/build/bin/dela}
 export OMP_WAIT_POLICY=passive
-base="--coupled.rho_inf=7.257907267 --coupled_wing.h_over_cr=0.025 --plate_fe.structure=linear --quiet --no-plots"
+base="--coupled_wing.h_over_cr=0.025 --plate_fe.structure=linear --quiet --no-plots"
 for r in $runs; do
   case $r in
     base) extra="" ;;
-    fluid_h3) extra="--euler_mesh.h=3 --integrator.dt=6e-6" ;;      # CFL: cells 3/4 of h = 4
+    fluid_h4) extra="--euler_mesh.h=4 --integrator.dt=8e-6" ;;      # CFL: cells 4/3 of h = 3
     fluid_h2.5) extra="--euler_mesh.h=2.5 --integrator.dt=5e-6" ;;
     plate_4x8) extra="--plate_fe.n_chord=4 --plate_fe.n_span=8" ;;
     plate_8x16) extra="--plate_fe.n_chord=8 --plate_fe.n_span=16" ;;
-    dt_6e-6) extra="--integrator.dt=6e-6" ;;
     dt_4e-6) extra="--integrator.dt=4e-6" ;;
+    dt_3e-6) extra="--integrator.dt=3e-6" ;;
     *) echo "unknown run $r" >&2; exit 1 ;;
   esac
   mkdir -p "$out"
-  [ -f "$out/$r/summary.json" ] || "$root/build/bin/dela" run "$root/input/coupled_m6_coarse.cfg" \
+  [ -f "$out/$r/summary.json" ] || "$dela" run "$root/input/coupled_m6_coarse.cfg" \
     --output "$out/$r" $base $extra > "$out/$r.log" 2>&1 || echo "$r: exit $? ($out/$r.log)"
 done
 cd "$here/../coupled_panel" && /usr/bin/python3 -c "

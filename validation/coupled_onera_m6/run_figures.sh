@@ -9,13 +9,15 @@
 #         runs of fig14, the same initial condition; the paper's Fig. 22 is Fig. 14's case with
 #         the von Karman model beside it); default all.
 # At most JOBS (default 2) runs at a time, one thread each, normal priority (the machine is
-# shared). A run already finished in OUT (summary.json present) is not run again.
+# shared). A run already finished in OUT (summary.json present) is not run again. DELA (default
+# build/bin/dela) is the executable.
 set -e
 out=$1 rho=$2 t_end=$3 omega=$4; shift 4
 figs=${*:-fig14 fig15 fig21 fig22}
 torsion=${TORSION_MODE:-2}
 jobs=${JOBS:-2}
 root=$(cd "$(dirname "$0")/../.." && pwd)
+dela=${DELA:-$root/build/bin/dela}
 export OMP_WAIT_POLICY=passive
 dir_of() { if [ "$1" = fig22 ]; then echo fig14; else echo "$1"; fi; }
 ic_of() {
@@ -34,7 +36,7 @@ for f in $figs; do
   mkdir -p "$d"
   for s in linear corotational von-karman-global; do
     [ -f "$d/$s/summary.json" ] && continue
-    echo "$root/build/bin/dela run $root/input/coupled_m6_coarse.cfg --output $d/$s --quiet --no-plots" \
+    echo "$dela run $root/input/coupled_m6_coarse.cfg --output $d/$s --quiet --no-plots" \
       "--coupled.rho_inf=$rho --coupled_wing.h_over_cr=0.018 --run.t_end=$t_end" \
       "--plate_fe.structure=$s $ic > $d/$s.log 2>&1 || echo exit \$? $d/$s.log"
   done
