@@ -189,6 +189,7 @@ SpringMesh::SpringMesh(const SimplexMesh& m, std::vector<int> node_class, Spring
     }
   k_.assign(edge_a_.size(), 0.0);
   sw_.assign(free_.size(), 0.0);
+  for (int f : free_) max_degree_ = std::max(max_degree_, nbr_ptr_[std::size_t(f) + 1] - nbr_ptr_[std::size_t(f)]);
 
   // Shepard stencils from the reference positions: the K nearest prescribed nodes of each
   // class, one k-d tree per class (ids: the class's prescribed indices in increasing order).
@@ -295,45 +296,56 @@ void edge_stiffness_d(long ne, const int* ea, const int* eb, const double* x, do
 
 // w_ij = k_ij (1 + lambda_i . d_ij) for every free i and neighbour j, and their sums; with v,
 // also the first sweep (vn_i = sum_j w_ij v_j / sum_j w_ij, as sweep_d) while w_i is at hand.
+// One gather of the neighbours' positions per node: d_ij and k_ij are kept in a per-thread
+// buffer (max_degree entries) for the correction, which is fused with the sum and the sweep;
+// every sum runs over the neighbours in CSR order as before, so the numbers are the same.
 template <int D>
-void spring_weights_d(const Adjacency& a, const double* x, const double* ke, bool linear_precision, double* w,
-                      double* sw, const double* v, double* vn, int threads) {
-#pragma omp parallel for schedule(static) num_threads(threads)
-  for (long f = 0; f < a.nf; ++f) {
-    const std::size_t i = std::size_t(a.free[f]);
-    const double* xi = x + i * D;
-    const int b0 = a.ptr[i], b1 = a.ptr[i + 1];
-    double M[D * D] = {}, b[3] = {}, lam[3] = {};
-    for (int q = b0; q < b1; ++q) {
-      const double* xj = x + std::size_t(a.nbr[q]) * D;
-      double dij[D];
-      for (int k = 0; k < D; ++k) dij[k] = xj[k] - xi[k];
-      const double kij = ke[a.edge[q]];
-      w[q] = kij;
-      for (int r = 0; r < D; ++r) {
-        const double kd = kij * dij[r];
-        b[r] += kd;
-        for (int s = 0; s < D; ++s) M[r * D + s] += kd * dij[s];
-      }
-    }
-    const double mb[3] = {-b[0], -b[1], -b[2]};
-    if (linear_precision && solve_small(D, M, mb, lam))  // else (collinear neighbours) plain springs
+void spring_weights_d(const Adjacency& a, int max_degree, const double* x, const double* ke, bool linear_precision,
+                      double* w, double* sw, const double* v, double* vn, int threads) {
+  constexpr int S = D + 1;  // d_ij (D numbers), then k_ij
+#pragma omp parallel num_threads(threads)
+  {
+    std::vector<double> buf(std::size_t(max_degree) * S);
+#pragma omp for schedule(static)
+    for (long f = 0; f < a.nf; ++f) {
+      const std::size_t i = std::size_t(a.free[f]);
+      const double* xi = x + i * D;
+      const int b0 = a.ptr[i], b1 = a.ptr[i + 1];
+      double M[D * D] = {}, b[3] = {}, lam[3] = {};
       for (int q = b0; q < b1; ++q) {
         const double* xj = x + std::size_t(a.nbr[q]) * D;
-        double c = 1.0;
-        for (int k = 0; k < D; ++k) c += lam[k] * (xj[k] - xi[k]);
-        w[q] *= c;
+        double* e = &buf[std::size_t(q - b0) * S];
+        for (int k = 0; k < D; ++k) e[k] = xj[k] - xi[k];
+        const double kij = ke[a.edge[q]];
+        e[D] = kij;
+        for (int r = 0; r < D; ++r) {
+          const double kd = kij * e[r];
+          b[r] += kd;
+          for (int s = 0; s < D; ++s) M[r * D + s] += kd * e[s];
+        }
       }
-    double sum = 0;
-    for (int q = b0; q < b1; ++q) sum += w[q];
-    sw[f] = sum;
-    if (!v) continue;
-    double acc[D] = {};
-    for (int q = b0; q < b1; ++q) {
-      const double* vj = v + std::size_t(a.nbr[q]) * D;
-      for (int k = 0; k < D; ++k) acc[k] += w[q] * vj[k];
+      const double mb[3] = {-b[0], -b[1], -b[2]};
+      // else (collinear neighbours) plain springs
+      const bool corrected = linear_precision && solve_small(D, M, mb, lam);
+      double sum = 0, acc[D] = {};
+      for (int q = b0; q < b1; ++q) {
+        const double* e = &buf[std::size_t(q - b0) * S];
+        double wq = e[D];
+        if (corrected) {
+          double c = 1.0;
+          for (int k = 0; k < D; ++k) c += lam[k] * e[k];
+          wq *= c;
+        }
+        w[q] = wq;
+        sum += wq;
+        if (!v) continue;
+        const double* vj = v + std::size_t(a.nbr[q]) * D;
+        for (int k = 0; k < D; ++k) acc[k] += wq * vj[k];
+      }
+      sw[f] = sum;
+      if (v)
+        for (int k = 0; k < D; ++k) vn[i * D + k] = acc[k] / sum;
     }
-    for (int k = 0; k < D; ++k) vn[i * D + k] = acc[k] / sum;
   }
 }
 
@@ -361,10 +373,10 @@ void SpringMesh::spring_weights(const std::vector<double>& x, std::vector<double
   const long ne = long(edge_a_.size());
   if (dim_ == 2) {
     edge_stiffness_d<2>(ne, edge_a_.data(), edge_b_.data(), x.data(), k_.data(), threads());
-    spring_weights_d<2>(a, x.data(), k_.data(), o_.linear_precision, w_.data(), sw_.data(), vi, vo, threads());
+    spring_weights_d<2>(a, max_degree_, x.data(), k_.data(), o_.linear_precision, w_.data(), sw_.data(), vi, vo, threads());
   } else {
     edge_stiffness_d<3>(ne, edge_a_.data(), edge_b_.data(), x.data(), k_.data(), threads());
-    spring_weights_d<3>(a, x.data(), k_.data(), o_.linear_precision, w_.data(), sw_.data(), vi, vo, threads());
+    spring_weights_d<3>(a, max_degree_, x.data(), k_.data(), o_.linear_precision, w_.data(), sw_.data(), vi, vo, threads());
   }
   if (v) std::swap(*v, vn_);
 }

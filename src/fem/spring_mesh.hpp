@@ -44,9 +44,9 @@
 // summation order as a brute-force scan, ties going to the lower prescribed index). Per
 // evaluation the spring weights depend on the positions only, so velocities() computes
 // 1/|x_i - x_j| once per edge (the same number from either end), the weights once per free
-// node (with the first sweep fused in), then the remaining sweeps as weighted averages over
-// the same CSR arrays: O(nodes x neighbours), about a quarter of the Euler residual's cost per
-// node. Every loop is over edges or free nodes, each writing only its own entries, so the
+// node (one gather of the neighbours per node, the first sweep fused in), then the remaining
+// sweeps as weighted averages over the same CSR arrays: O(nodes x neighbours), about a quarter
+// of the Euler residual's cost per node. Every loop is over edges or free nodes, each writing only its own entries, so the
 // result does not depend on the number of OpenMP threads (no reductions across nodes). The
 // work buffers are members: one object is not to be used from two threads at once.
 // An inverted or degenerate cell (measure <= 1e-12 of the mean reference measure) is a
@@ -110,6 +110,7 @@ class SpringMesh {
   std::vector<int> cls_, free_, pres_, free_index_, pres_index_;
   std::vector<int> nbr_ptr_, nbr_;            // node adjacency (CSR, from the cells)
   std::vector<int> edge_of_, edge_a_, edge_b_;  // edge per adjacency entry; edges with a free end
+  int max_degree_ = 0;                        // most neighbours of a free node
   std::size_t stencil_ = 0;                   // Shepard stencil size (the same for every free node)
   std::vector<int> guess_node_;               // stencil_ prescribed indices per free node
   std::vector<double> guess_w_;
