@@ -19,7 +19,7 @@
 //                      [--cycles N] [--settle T] [--rel-tol R] [--max-iter N] [--fit extrema|pencil]
 //                      [--order N] [--output DIR]
 //                      [--section.key=value ...]
-//   dela validate [NAME|all] [--slow] [--output DIR] [--root DIR]
+//   dela validate [NAME|all] [--slow] [--resume] [--output DIR] [--root DIR]
 //   dela regression [NAME|all] [--update] [--root DIR]
 //
 // Exit codes: 0 success; 1 bad input (nothing written; also an output folder that cannot be
@@ -64,7 +64,7 @@ constexpr const char* kUsage =
     "  dela neutral-point CASE.cfg --parameter section.key --bracket LO,HI --history COL\n"
     "       [--cycles N] [--settle T] [--rel-tol R] [--max-iter N] [--fit extrema|pencil] [--order N]\n"
     "       [--output DIR] [--section.key=value ...]\n"
-    "  dela validate [NAME|all] [--slow] [--output DIR] [--root DIR]\n"
+    "  dela validate [NAME|all] [--slow] [--resume] [--output DIR] [--root DIR]\n"
     "  dela regression [NAME|all] [--update] [--root DIR]\n"
     "  --no-plots (any command): draw no PNG plots; [output] plots = false does it per case\n";
 
@@ -405,12 +405,12 @@ int cmd_neutral_point(int argc, char** argv) {
 }
 
 int cmd_validate(int argc, char** argv) {
-  const Args a = parse(argc, argv, 2, {"output", "root"}, {"slow"});
+  const Args a = parse(argc, argv, 2, {"output", "root"}, {"slow", "resume"});
   const std::string name = a.positional.empty() ? "all" : a.positional.front();
   const std::filesystem::path out = a.flags.count("output")
                                         ? std::filesystem::path(a.flags.at("output"))
                                         : std::filesystem::path("dela_out") / "validation" / name;
-  const int failed = tools::validate(name, source_root(a), out, a.flags.count("slow") > 0);
+  const int failed = tools::validate(name, source_root(a), out, a.flags.count("slow") > 0, a.flags.count("resume") > 0);
   return failed ? 2 : 0;
 }
 

@@ -134,13 +134,18 @@ std::vector<std::pair<std::string, std::string>> read_figure_runs(const std::fil
 // The runs behind the rows: every distinct (case, overrides) of the rows (both runs of a ratio
 // row) and of figure_runs.csv, run in parallel into out/runs/<k>; a neutral_point row's search
 // runs after them, one run at a time, into out/runs/<k>/ (its runs in out/runs/<k>/runs/).
+// With `resume` (dela validate --resume), a run folder that already holds a finished run
+// (status ok) of the same resolved configuration is read back instead of run again
+// (RunOptions::resume): an interrupted validation resumes, and a report is regenerated without
+// the runs. Off by default: a folder of an earlier build's runs would otherwise be judged
+// instead of this build's (a neutral-point search always reads its own runs back).
 struct RowRuns {
   std::vector<CaseResult> results;
   std::vector<std::size_t> second;                // per row: run B of a ratio row (npos: none)
   std::vector<NeutralPointResult> searches;       // per row (empty rows for the others)
 };
 
-RowRuns run_all(CaseReport& c) {
+RowRuns run_all(CaseReport& c, bool resume) {
   constexpr std::size_t npos = static_cast<std::size_t>(-1);
   std::map<std::string, std::size_t> index;
   std::vector<bool> search(0);
@@ -169,6 +174,7 @@ RowRuns run_all(CaseReport& c) {
     if (search[k]) return;
     RunOptions o;
     o.progress = false;
+    o.resume = resume;
     o.output_dir = c.out / "runs" / std::to_string(k);
     const PlotSuppressor no_run_plots(k >= row_runs);  // figure runs: data, not pictures
     try {
@@ -265,13 +271,13 @@ void print_table(const CaseReport& c) {
   std::cout << "; report: " << (c.out / "report.md").string() << "\n";
 }
 
-CaseReport validate_one(const std::filesystem::path& dir, const std::filesystem::path& out) {
+CaseReport validate_one(const std::filesystem::path& dir, const std::filesystem::path& out, bool resume) {
   CaseReport c;
   c.name = dir.filename().string();
   c.dir = dir;
   c.out = out;
   c.rows = read_reference(dir / "reference.csv");
-  const RowRuns rr = run_all(c);
+  const RowRuns rr = run_all(c, resume);
   judge(c, rr);
   std::filesystem::create_directories(out);
   report::write_tables(c);
@@ -284,7 +290,7 @@ CaseReport validate_one(const std::filesystem::path& dir, const std::filesystem:
 }  // namespace
 
 int validate(const std::string& name, const std::filesystem::path& root,
-             const std::filesystem::path& output_dir, bool include_slow) {
+             const std::filesystem::path& output_dir, bool include_slow, bool resume) {
   const auto vroot = root / "validation";
   std::vector<std::string> names;
   if (name == "all") {
@@ -312,7 +318,7 @@ int validate(const std::string& name, const std::filesystem::path& root,
   int failed = 0;
   std::vector<CaseReport> cases;
   for (const auto& n : names) {
-    cases.push_back(validate_one(vroot / n, name == "all" ? output_dir / n : output_dir));
+    cases.push_back(validate_one(vroot / n, name == "all" ? output_dir / n : output_dir, resume));
     failed += static_cast<int>(cases.back().failed) + (cases.back().figures_problem.empty() ? 0 : 1);
   }
   if (name == "all") {

@@ -273,9 +273,10 @@ struct NeutralPointResult {
 NeutralPointResult neutral_point(const NeutralPointSpec& spec);
 
 // --- dela validate / dela regression --------------------------------------------------------
-// Returns the number of failed rows (0: all pass). `name` may be "all".
+// Returns the number of failed rows (0: all pass). `name` may be "all". `resume`: finished runs
+// of the same configuration already in the output folder are read back, not run again.
 int validate(const std::string& name, const std::filesystem::path& root,
-             const std::filesystem::path& output_dir, bool include_slow);
+             const std::filesystem::path& output_dir, bool include_slow, bool resume = false);
 int regression(const std::string& name, const std::filesystem::path& root, bool update);
 
 // RFC-4180 CSV (quoted fields, "" escapes); '#' lines are comments.

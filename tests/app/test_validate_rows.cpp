@@ -112,5 +112,31 @@ TEST(ValidateRows, EveryKindThroughValidate) {
   EXPECT_NE(text.find("KNOWN"), std::string::npos) << text;
 }
 
+// dela validate --resume: a finished run of the same configuration in the output folder is read
+// back, not run again. Shown by swapping the histories of two finished runs (a growing and a
+// decaying strip): with resume both rows then fail (the swapped files were judged), without it
+// both are run again and pass.
+TEST(ValidateRows, ResumeReadsBackFinishedRunsOnlyWhenAsked) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(DELA_BINARY_DIR) / "test_validate_resume";
+  fs::remove_all(root);
+  fs::create_directories(root / "validation/strip");
+  fs::copy_file(fs::path(DELA_SOURCE_DIR) / "tests/app/neutral_strip.cfg", root / "validation/strip/strip.cfg");
+  std::ofstream(root / "validation/strip/strip.cfg", std::ios::app) << "\n[output]\nplots = false\n";
+  std::ofstream(root / "validation/strip/reference.csv")
+      << "quantity,case,overrides,published,units,tolerance,tolerance_type,source,citation,reason,status\n"
+         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01,1.682823,1/s,1e-3,abs,closed form,test,grows,\n"
+         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=270;run.output_dt=0.01,-2.598076,1/s,1e-3,abs,closed form,test,decays,\n";
+  const dela::PlotSuppressor no_plots;
+  const fs::path out = root / "out";
+  ASSERT_EQ(dela::tools::validate("strip", root, out, false), 0);
+  const fs::path a = out / "runs/0/history.csv", b = out / "runs/1/history.csv", tmp = root / "swap.csv";
+  fs::rename(a, tmp);
+  fs::rename(b, a);
+  fs::rename(tmp, b);
+  EXPECT_EQ(dela::tools::validate("strip", root, out, false, true), 2);
+  EXPECT_EQ(dela::tools::validate("strip", root, out, false, false), 0);
+}
+
 }  // namespace
 
