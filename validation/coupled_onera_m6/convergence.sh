@@ -2,10 +2,11 @@
 # Convergence of the growth rate at one point (issue 14: three fluid meshes, three plate meshes,
 # three steps): the LINEAR plate at h/c_r = 0.025 and the case's rho_inf = 5.803 (the density fit
 # on fluid h = 3, sigma ~ 0), each run 0.2 s of input/coupled_m6_coarse.cfg (fluid h = 3, RK4 at
-# 6e-6 s, plate 6 x 12 x 2) with one change; sigma of
-# the dominant mode of the tip LE history after 0.03 s (matrix pencil, order 8:
-# ../coupled_panel/sweep.py modal_decay). A shift d sigma is a shift of the neutral density by
-# d sigma / 15.2 kg/m^3 (d sigma / d rho of the h = 3 fit) or of the neutral thickness by
+# 6e-6 s, plate 6 x 12 x 2) with one change; sigma of the dominant oscillating mode of the tip
+# LE history after 0.03 s (matrix pencil, order 8, poles with Im s > 0 as in dela neutral-point
+# --fit pencil: ../coupled_panel/sweep.py modal_decay). A shift d sigma is a shift of the neutral
+# density by
+# d sigma / 15.1 kg/m^3 (d sigma / d rho of the h = 3 fit) or of the neutral thickness by
 # d sigma / 1.2e4 (d sigma / d(h/c_r) of the h = 3 corotational search near its root).
 # (Sessions 10-11 centred it on h = 4 at rho_inf = 7.2579; those runs are: base_h4 =
 # --euler_mesh.h=4 --integrator.dt=8e-6 at that density, in README.md.)
@@ -44,6 +45,6 @@ print('run,sigma [1/s],omega [rad/s]')
 for r in sys.argv[2:]:
     h = os.path.join(out, r, 'history.csv')
     if os.path.exists(h):
-        d, w = modal_decay(h, t0=0.03, order=8)
+        d, w = modal_decay(h, t0=0.03, order=8, oscillating=True)
         print('%s,%.4f,%.3f' % (r, -d, w))
 " "$out" $runs

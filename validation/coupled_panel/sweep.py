@@ -64,12 +64,14 @@ def piston_cmd(mach, d, t_end=PT_T_END, lam=LAMBDA):
             "--plate_fe.n_chord=4", "--plate_fe.n_span=4"]
 
 
-def modal_decay(history, t0=0.2, order=12):
+def modal_decay(history, t0=0.2, order=12, oscillating=False):
     """Decay rate [1/s] and angular frequency [rad/s] of the dominant mode of the centre deflection
     after t0: matrix pencil (Hua & Sarkar 1990) of the given order on the uniformly sampled
     history, the pole of largest amplitude. Unlike the extrema fit (study.decay_rate) it does not
     mix the two coupled modes: on piston theory it gives the same rate over [0.2, 1], [0.2, 1.5]
-    and [0.2, 2] s within 2 % (the extrema fit: 0.17 to 0.21 at M = 2)."""
+    and [0.2, 2] s within 2 % (the extrema fit: 0.17 to 0.21 at M = 2). oscillating: only poles
+    with Im s > 0 compete, as in dela neutral-point --fit pencil (a static offset, a real pole, is
+    not a flutter mode: on the M6 wing's fluid h = 2.5 it carries the most amplitude)."""
     import numpy as np
     with open(history) as f:
         lines = [l for l in f if not l.startswith("#")]
@@ -82,8 +84,9 @@ def modal_decay(history, t0=0.2, order=12):
     v = np.linalg.svd(hankel, full_matrices=False)[2][:order].conj().T
     z = np.linalg.eigvals(np.linalg.pinv(v[:-1]) @ v[1:])
     amp = np.linalg.lstsq(np.vander(z, n, increasing=True).T, y.astype(complex), rcond=None)[0]
-    k = int(np.argmax(np.abs(amp)))
-    s = np.log(z[k]) / (t[1] - t[0])
+    s_all = np.log(z) / (t[1] - t[0])
+    weight = np.where(s_all.imag > 0, np.abs(amp), -1.0) if oscillating else np.abs(amp)
+    s = s_all[int(np.argmax(weight))]
     return -s.real, abs(s.imag)
 
 
