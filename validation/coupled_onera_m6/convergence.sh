@@ -7,7 +7,7 @@
 # --fit pencil: ../coupled_panel/sweep.py modal_decay). A shift d sigma is a shift of the neutral
 # density by
 # d sigma / 15.1 kg/m^3 (d sigma / d rho of the h = 3 fit) or of the neutral thickness by
-# d sigma / 1.2e4 (d sigma / d(h/c_r) of the h = 3 corotational search near its root).
+# d sigma / 1.1e4 (d sigma / d(h/c_r) of the h = 3 corotational search near its root).
 # (Sessions 10-11 centred it on h = 4 at rho_inf = 7.2579; those runs are: base_h4 =
 # --euler_mesh.h=4 --integrator.dt=8e-6 at that density, in README.md.)
 #   validation/coupled_onera_m6/convergence.sh OUT [RUN ...]
