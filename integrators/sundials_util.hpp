@@ -63,26 +63,17 @@ inline std::span<double> view_mut(N_Vector v) { return {N_VGetArrayPointer(v), l
 // The state vector of a model: serial, or SUNDIALS' parallel vector over the model's
 // communicator (Model::distribution), so that every norm the integrator takes is global. The
 // implicit methods' linear solver on a distributed state: newton_linear_solver.hpp.
-// The fused vector operations are switched on (SUNDIALS leaves them off): a stage's
-// N_VLinearCombination of k vectors is then one pass over memory instead of k scale/sum passes,
-// with the same sums in the same order (c_0 x_0 + c_1 x_1 + ..., left to right), so the numbers
-// do not change; the clones the integrators make inherit the setting. On a large state (the
-// coupled M6 wing: 2.3e5 entries) those passes were a tenth of an IMEX step.
 inline N_Vector new_state_vector(const Model& m, sunindextype n, SUNContext ctx) {
   if (const auto d = m.distribution()) {
 #ifdef DELA_MPI
-    N_Vector v = check_ptr(N_VNew_Parallel(*static_cast<const MPI_Comm*>(d->comm), n,
-                                           static_cast<sunindextype>(d->global_size), ctx),
-                           "N_VNew_Parallel");
-    check(N_VEnableFusedOps_Parallel(v, SUNTRUE), "N_VEnableFusedOps_Parallel");
-    return v;
+    return check_ptr(N_VNew_Parallel(*static_cast<const MPI_Comm*>(d->comm), n,
+                                     static_cast<sunindextype>(d->global_size), ctx),
+                     "N_VNew_Parallel");
 #else
     throw std::runtime_error("a distributed model in a build without MPI (configure with -DDELA_MPI=ON)");
 #endif
   }
-  N_Vector v = check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial");
-  check(N_VEnableFusedOps_Serial(v, SUNTRUE), "N_VEnableFusedOps_Serial");
-  return v;
+  return check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial");
 }
 
 // Exceptions thrown inside callbacks are caught there and kept here:
