@@ -84,27 +84,34 @@ TEST(ValidateRows, ValuesOnAKnownHistory) {
   EXPECT_TRUE(std::isnan(value(parse("max_abs:probe_uz:0.5", "", "w").q, r, "", why)));
 }
 
+// A validation folder DELA_BINARY_DIR/NAME/validation/strip with the two-mode strip case
+// (tests/app/neutral_strip.cfg, its runs' own plots off: they cost a Python each) and the given
+// reference.csv rows under the header; returns NAME's folder (the --root of the validation).
+std::filesystem::path strip_case(const std::string& name, const std::string& rows) {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(DELA_BINARY_DIR) / name;
+  fs::remove_all(root);
+  fs::create_directories(root / "validation/strip");
+  fs::copy_file(fs::path(DELA_SOURCE_DIR) / "tests/app/neutral_strip.cfg", root / "validation/strip/strip.cfg");
+  std::ofstream(root / "validation/strip/strip.cfg", std::ios::app) << "\n[output]\nplots = false\n";
+  std::ofstream(root / "validation/strip/reference.csv")
+      << "quantity,case,overrides,published,units,tolerance,tolerance_type,source,citation,reason,status\n" << rows;
+  return root;
+}
+
 // Every kind through `dela validate` on the strip of tests/app/neutral_strip.cfg, whose growth rate
 // and flutter onset have closed forms (tests/app/test_neutral_point.cpp): sigma(290) = 1.682823,
 // lambda_F = 279.84663 at mu/M = 0.1. Rows that must pass and one that must fail (a ratio
 // against the wrong value), so the test can fail both ways. Sampled every 0.01 (22 samples a
 // period): the pencil's SVD grows as the samples cubed.
 TEST(ValidateRows, EveryKindThroughValidate) {
-  namespace fs = std::filesystem;
-  const fs::path root = fs::path(DELA_BINARY_DIR) / "test_validate_rows";
-  fs::remove_all(root);
-  fs::create_directories(root / "validation/strip");
-  fs::copy_file(fs::path(DELA_SOURCE_DIR) / "tests/app/neutral_strip.cfg", root / "validation/strip/strip.cfg");
-  // The runs' own plots cost a Python each (the suppressor below holds on this thread only).
-  std::ofstream(root / "validation/strip/strip.cfg", std::ios::app) << "\n[output]\nplots = false\n";
-  std::ofstream(root / "validation/strip/reference.csv")
-      << "quantity,case,overrides,published,units,tolerance,tolerance_type,source,citation,reason,status\n"
-         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01,1.682823,1/s,1e-3,abs,closed form,test,pencil,\n"
-         // the same rate at 290 against 270 (both decay at -g/2 = -2.598 there): one run each
-         "ratio:pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01 | modal_vk.lambda=270;run.output_dt=0.01,-0.647719,-,2e-3,abs,closed form,test,ratio,\n"
-         "ratio:max_abs:W:4,strip.cfg,modal_vk.lambda=290 | modal_vk.lambda=270,1,-,1e-3,abs,wrong,test,must fail,known_discrepancy\n"
-         "neutral_point,strip.cfg,neutral.parameter=modal_vk.lambda;neutral.bracket=270:290;neutral.history=W;"
-         "neutral.settle=1.5;neutral.fit=pencil;neutral.rel_tol=1e-6;run.output_dt=0.01,279.84663,-,1e-3,abs,closed form,test,root,\n";
+  const std::filesystem::path root = strip_case("test_validate_rows",
+      "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01,1.682823,1/s,1e-3,abs,closed form,test,pencil,\n"
+      // the same rate at 290 against 270 (both decay at -g/2 = -2.598 there): one run each
+      "ratio:pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01 | modal_vk.lambda=270;run.output_dt=0.01,-0.647719,-,2e-3,abs,closed form,test,ratio,\n"
+      "ratio:max_abs:W:4,strip.cfg,modal_vk.lambda=290 | modal_vk.lambda=270,1,-,1e-3,abs,wrong,test,must fail,known_discrepancy\n"
+      "neutral_point,strip.cfg,neutral.parameter=modal_vk.lambda;neutral.bracket=270:290;neutral.history=W;"
+      "neutral.settle=1.5;neutral.fit=pencil;neutral.rel_tol=1e-6;run.output_dt=0.01,279.84663,-,1e-3,abs,closed form,test,root,\n");
   const dela::PlotSuppressor no_plots;
   EXPECT_EQ(dela::tools::validate("strip", root, root / "out", false), 0);
   std::ifstream rows(root / "out/rows.csv");
@@ -118,15 +125,9 @@ TEST(ValidateRows, EveryKindThroughValidate) {
 // both are run again and pass.
 TEST(ValidateRows, ResumeReadsBackFinishedRunsOnlyWhenAsked) {
   namespace fs = std::filesystem;
-  const fs::path root = fs::path(DELA_BINARY_DIR) / "test_validate_resume";
-  fs::remove_all(root);
-  fs::create_directories(root / "validation/strip");
-  fs::copy_file(fs::path(DELA_SOURCE_DIR) / "tests/app/neutral_strip.cfg", root / "validation/strip/strip.cfg");
-  std::ofstream(root / "validation/strip/strip.cfg", std::ios::app) << "\n[output]\nplots = false\n";
-  std::ofstream(root / "validation/strip/reference.csv")
-      << "quantity,case,overrides,published,units,tolerance,tolerance_type,source,citation,reason,status\n"
-         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01,1.682823,1/s,1e-3,abs,closed form,test,grows,\n"
-         "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=270;run.output_dt=0.01,-2.598076,1/s,1e-3,abs,closed form,test,decays,\n";
+  const fs::path root = strip_case("test_validate_resume",
+      "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=290;run.output_dt=0.01,1.682823,1/s,1e-3,abs,closed form,test,grows,\n"
+      "pencil_sigma:W:1.5,strip.cfg,modal_vk.lambda=270;run.output_dt=0.01,-2.598076,1/s,1e-3,abs,closed form,test,decays,\n");
   const dela::PlotSuppressor no_plots;
   const fs::path out = root / "out";
   ASSERT_EQ(dela::tools::validate("strip", root, out, false), 0);
