@@ -46,8 +46,9 @@
 // 1/|x_i - x_j| once per edge (the same number from either end), the weights once per free
 // node (one gather of the neighbours per node, the first sweep fused in), then the remaining
 // sweeps as weighted averages over the same CSR arrays: O(nodes x neighbours), about a quarter
-// of the Euler residual's cost per node. Every loop is over edges or free nodes, each writing only its own entries, so the
-// result does not depend on the number of OpenMP threads (no reductions across nodes). The
+// of the Euler residual's cost per node. Every loop is over edges or free nodes, each writing
+// only its own entries, so the result does not depend on the number of OpenMP threads (no
+// reductions across nodes). The
 // work buffers are members: one object is not to be used from two threads at once.
 // An inverted or degenerate cell (measure <= 1e-12 of the mean reference measure) is a
 // RecoverableStateError (the integrator retries with a smaller step).

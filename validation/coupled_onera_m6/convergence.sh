@@ -5,11 +5,10 @@
 # 6e-6 s, plate 6 x 12 x 2) with one change; sigma of the dominant oscillating mode of the tip
 # LE history after 0.03 s (matrix pencil, order 8, poles with Im s > 0 as in dela neutral-point
 # --fit pencil: ../coupled_panel/sweep.py modal_decay). A shift d sigma is a shift of the neutral
-# density by
-# d sigma / 15.1 kg/m^3 (d sigma / d rho of the h = 3 fit) or of the neutral thickness by
-# d sigma / 1.1e4 (d sigma / d(h/c_r) of the h = 3 corotational search near its root).
-# (Sessions 10-11 centred it on h = 4 at rho_inf = 7.2579; those runs are: base_h4 =
-# --euler_mesh.h=4 --integrator.dt=8e-6 at that density, in README.md.)
+# density by d sigma / 15.1 kg/m^3 (d sigma / d rho of the h = 3 fit) or of the neutral thickness
+# by d sigma / 1.1e4 (d sigma / d(h/c_r) of the h = 3 corotational search near its root).
+# (Sessions 10-11 centred the study on h = 4 at rho_inf = 7.2579: README.md, "Convergence at one
+# point", says how to repeat those runs.)
 #   validation/coupled_onera_m6/convergence.sh OUT [RUN ...]
 # RUN: base fluid_h4 fluid_h2.5 plate_4x8 plate_8x16 dt_4e-6 dt_3e-6 (default all);
 # finished runs (summary.json present) are not run again. One run at a time, one thread. DELA
