@@ -9,12 +9,18 @@ dela_add_module(integrators
     native_rk.cpp
     newton_linear_solver.cpp
     register.cpp
+    threaded_vector.cpp
   LIBS
     SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::kinsol_shared
     SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared
     SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsoldense_shared
     SUNDIALS::sunlinsolklu_shared SUNDIALS::sunlinsolspgmr_shared SUNDIALS::sunnonlinsolfixedpoint_shared
     SUNDIALS::sunnonlinsolnewton_shared dela_klu)
+
+# The state vector's operations on the threads (threaded_vector.hpp).
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(dela_integrators PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 # Distributed state (issue 15): SUNDIALS' parallel vector over the model's communicator.
 if(DELA_MPI)

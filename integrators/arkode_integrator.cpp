@@ -54,7 +54,7 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
   t_ = t0;
   wall_ = 0.0;
   const auto n = static_cast<sunindextype>(y0.size());
-  y_ = sundials::new_state_vector(m, n, ctx_);
+  y_ = sundials::new_state_vector(m, n, ctx_, opt_.vector == "threaded");
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_));
 
   const bool fixed = opt_.dt > 0.0;
@@ -117,6 +117,10 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
     if (opt_.predictor > 0)
       check(ARKStepSetPredictorMethod(mem_, opt_.predictor), "ARKStepSetPredictorMethod");
     if (sys.model_jacobian) check(ARKStepSetJacFn(mem_, jac_fn), "ARKStepSetJacFn");
+    // A linear implicit part: one Newton step per stage solves it; ARKODE then evaluates the
+    // Jacobian once, forms I - gamma J anew whenever gamma changes and skips the convergence test.
+    linear_ = linearly_implicit(m);
+    if (linear_) check(ARKStepSetLinear(mem_, 0), "ARKStepSetLinear");
     if (prec_) check(ARKStepSetPreconditioner(mem_, prec_setup, prec_solve), "ARKStepSetPreconditioner");
   }
   check(ARKStepSetUserData(mem_, &cb_), "ARKStepSetUserData");
@@ -129,6 +133,11 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
   else if (h0 > 0 || opt_.initial_dt > 0)
     check(ARKStepSetInitStep(mem_, opt_.initial_dt > 0 ? opt_.initial_dt : h0),
           "ARKStepSetInitStep");
+}
+
+bool ArkodeIntegrator::linearly_implicit(const Model& m) const {
+  return opt_.method == "imex" && opt_.linearly_implicit == "auto" && m.implicit_part_is_linear() &&
+         opt_.linear_solver != "gmres";
 }
 
 void ArkodeIntegrator::set_stop_time(double t) {
@@ -186,6 +195,7 @@ std::string ArkodeIntegrator::describe() const {
                   : opt_.method == "dirk" ? "ARKStep DIRK "
                                           : "ARKStep IMEX ";
   s += opt_.table;
+  if (linear_) s += " linearly implicit";
   if (opt_.method != "erk")
     s += " (" + opt_.linear_solver + (opt_.linear_solver == "gmres" ? ", preconditioner " + opt_.preconditioner : "") + ")";
   s += opt_.dt > 0 ? " fixed dt=" + format_real(opt_.dt)

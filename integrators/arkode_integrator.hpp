@@ -27,11 +27,13 @@ class ArkodeIntegrator final : public Integrator {
  private:
   void release();
   bool use_erkstep() const { return opt_.method == "erk" && opt_.backend == "erkstep"; }
+  bool linearly_implicit(const Model& m) const;
 
   Options opt_;
   sundials::CallbackState cb_;  // user data of the C callbacks
   sundials::Context ctx_;
   void* mem_ = nullptr;
+  bool linear_ = false;  // ARKStepSetLinear was set (linearly_implicit)
   N_Vector y_ = nullptr;
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;

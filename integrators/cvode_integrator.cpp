@@ -38,7 +38,7 @@ void CvodeIntegrator::init(Model& m, double t0, std::span<const double> y0, doub
   wall_ = 0.0;
   const auto n = static_cast<sunindextype>(y0.size());
   const bool bdf = opt_.method == "cvode-bdf";
-  y_ = sundials::new_state_vector(m, n, ctx_);
+  y_ = sundials::new_state_vector(m, n, ctx_, opt_.vector == "threaded");
   std::copy(y0.begin(), y0.end(), N_VGetArrayPointer(y_));
   mem_ = check_ptr(CVodeCreate(bdf ? CV_BDF : CV_ADAMS, ctx_), "CVodeCreate");
   check(CVodeInit(mem_, rhs, t0, y_), "CVodeInit");

@@ -60,6 +60,16 @@ void Options::bind(B& b) {
                "step's value, 1 its maximum-order interpolant, 2 variable order, 3 cutoff "
                "order, 5 minimum correction)",
                Range::closed(0, 5))
+      .choice("vector", &Options::vector, {"threaded", "serial"},
+              "ARKODE, CVODE: threaded runs the state vector's operations (stage sums, norms) on "
+              "the OpenMP threads when the state has 16384 or more entries, with reductions that "
+              "do not depend on the thread count; serial is SUNDIALS' serial vector throughout "
+              "(the baseline of bench_coupled_imex_step)")
+      .choice("linearly_implicit", &Options::linearly_implicit, {"auto", "off"},
+              "imex: auto takes one Newton iteration per stage, with the Jacobian evaluated once "
+              "and no convergence test, when the model's implicit part is linear with a fixed "
+              "Jacobian (e.g. the coupled model's linear plate; ARKStepSetLinear); off always "
+              "iterates")
       .integer("max_order", &Options::max_order,
                "CVODE maximum order (0: method default, 5 BDF / 12 Adams)", Range::closed(0, 12))
       .reals("butcher_A", &Options::butcher_A, "table 'user': A, stages x stages, row-major")

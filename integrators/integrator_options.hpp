@@ -32,6 +32,8 @@ struct Options {
   int dense_output_degree = 0;  // ARKODE Hermite interpolant at output times (0: its default)
   int jacobian_every = 0;       // ARKStep Newton: steps between Jacobian evaluations (0: default)
   int predictor = 0;            // ARKStep Newton: stage predictor (ARKStepSetPredictorMethod)
+  std::string vector = "threaded";  // threaded | serial: the state vector's operations (threaded_vector.hpp)
+  std::string linearly_implicit = "auto";  // auto | off: ARKStepSetLinear when the model says so
   // table 'user': butcher_A, _b, _c, _d, _order, _embedded_order as given
   std::vector<double> butcher_A, butcher_b, butcher_c, butcher_d;
   int butcher_order = 1, butcher_embedded_order = 0;

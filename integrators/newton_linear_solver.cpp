@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <vector>
 
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunlinsol/sunlinsol_klu.h>
@@ -79,6 +80,133 @@ SUNLinearSolver rank_block_solver(const StateDistribution& d, SUNMatrix A, sunin
   return S;
 }
 #endif
+
+// KLU on the coupled rows of a serial sparse A = I - gamma J (newton_linear_system.hpp, "klu").
+// From A's pattern (fixed for the model's life): the active rows are those with an entry off
+// the diagonal, together with every column they reference; the other rows hold their diagonal
+// only and no active row references them, so A is, up to a permutation, diag(d) + A_B and
+//   x_i = b_i / d_i (inactive rows),   A_B x_B = b_B (KLU, m x m).
+// The coupled model's structure block is a thousand of its 2.3e5 rows: the factorization and
+// the solves no longer run over the fluid's identity rows. With every row active (a plate or a
+// modal model alone), A_B is A entry for entry and the solves are SUNDIALS' KLU on it.
+struct ReducedKlu {
+  std::vector<sunindextype> active;  // A's row of block row k
+  std::vector<sunindextype> src;     // A's value index of each block value
+  std::vector<double> d;             // A_ii of every row (used for the inactive ones)
+  sunindextype pattern_nnz = -1;     // A's nnz when the block was built
+  SUNMatrix B = nullptr;
+  SUNLinearSolver klu = nullptr;
+  N_Vector xb = nullptr, bb = nullptr;
+  SUNContext ctx = nullptr;
+  int last = 0;
+  void release() {
+    if (klu) SUNLinSolFree(klu), klu = nullptr;
+    if (B) SUNMatDestroy(B), B = nullptr;
+    if (xb) N_VDestroy(xb), xb = nullptr;
+    if (bb) N_VDestroy(bb), bb = nullptr;
+  }
+};
+
+ReducedKlu& reduced(SUNLinearSolver S) { return *static_cast<ReducedKlu*>(S->content); }
+
+// The active set and the block's pattern from A's (CSR) pattern.
+void build_block(ReducedKlu& r, SUNMatrix A) {
+  r.release();
+  const sunindextype n = SUNSparseMatrix_Rows(A);
+  const sunindextype* rp = SUNSparseMatrix_IndexPointers(A);
+  const sunindextype* ci = SUNSparseMatrix_IndexValues(A);
+  std::vector<char> on(std::size_t(n), 0);
+  for (sunindextype i = 0; i < n; ++i)
+    for (sunindextype k = rp[i]; k < rp[i + 1]; ++k)
+      if (ci[k] != i) on[std::size_t(i)] = on[std::size_t(ci[k])] = 1;
+  std::vector<sunindextype> block_of(std::size_t(n), -1);
+  r.active.clear();
+  for (sunindextype i = 0; i < n; ++i)
+    if (on[std::size_t(i)]) block_of[std::size_t(i)] = sunindextype(r.active.size()), r.active.push_back(i);
+  const auto m = sunindextype(r.active.size());
+  r.src.clear();
+  std::vector<sunindextype> brp{0}, bci;
+  for (sunindextype i : r.active) {
+    for (sunindextype k = rp[i]; k < rp[i + 1]; ++k) bci.push_back(block_of[std::size_t(ci[k])]), r.src.push_back(k);
+    brp.push_back(sunindextype(bci.size()));
+  }
+  r.pattern_nnz = rp[n];
+  r.d.assign(std::size_t(n), 1.0);
+  if (m == 0) return;
+  r.B = check_ptr(SUNSparseMatrix(m, m, std::max<sunindextype>(sunindextype(bci.size()), 1), CSR_MAT, r.ctx), "SUNSparseMatrix");
+  std::copy(brp.begin(), brp.end(), SUNSparseMatrix_IndexPointers(r.B));
+  std::copy(bci.begin(), bci.end(), SUNSparseMatrix_IndexValues(r.B));
+  r.xb = check_ptr(N_VNew_Serial(m, r.ctx), "N_VNew_Serial");
+  r.bb = check_ptr(N_VNew_Serial(m, r.ctx), "N_VNew_Serial");
+  r.klu = check_ptr(SUNLinSol_KLU(r.xb, r.B, r.ctx), "SUNLinSol_KLU");
+  check(SUNLinSolInitialize(r.klu), "SUNLinSolInitialize");
+}
+
+SUNLinearSolver_Type reduced_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
+SUNLinearSolver_ID reduced_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
+int reduced_initialize(SUNLinearSolver) { return 0; }
+
+int reduced_setup(SUNLinearSolver S, SUNMatrix A) {
+  ReducedKlu& r = reduced(S);
+  const sunindextype n = SUNSparseMatrix_Rows(A);
+  const sunindextype* rp = SUNSparseMatrix_IndexPointers(A);
+  if (rp[n] != r.pattern_nnz) build_block(r, A);  // first setup (SUNMatScaleAddI keeps the pattern)
+  const sunindextype* ci = SUNSparseMatrix_IndexValues(A);
+  const double* v = SUNSparseMatrix_Data(A);
+  for (sunindextype i = 0; i < n; ++i)
+    if (rp[i + 1] - rp[i] == 1 && ci[rp[i]] == i) {
+      if (v[rp[i]] == 0.0) return r.last = int(i + 1);  // singular: recoverable (a smaller step)
+      r.d[std::size_t(i)] = v[rp[i]];
+    }
+  if (!r.B) return r.last = 0;
+  double* bv = SUNSparseMatrix_Data(r.B);
+  for (std::size_t k = 0; k < r.src.size(); ++k) bv[k] = v[r.src[k]];
+  return r.last = SUNLinSolSetup(r.klu, r.B);
+}
+
+int reduced_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype tol) {
+  ReducedKlu& r = reduced(S);
+  const auto n = sunindextype(r.d.size());
+  const double* bd = N_VGetArrayPointer(b);
+  double* xd = N_VGetArrayPointer(x);
+  const double* dd = r.d.data();
+  for (sunindextype i = 0; i < n; ++i) xd[i] = bd[i] / dd[i];  // d = 1 on the active rows: overwritten below
+  if (!r.B) return r.last = 0;
+  double* bbd = N_VGetArrayPointer(r.bb);
+  for (std::size_t k = 0; k < r.active.size(); ++k) bbd[k] = bd[r.active[k]];
+  r.last = SUNLinSolSolve(r.klu, r.B, r.xb, r.bb, tol);
+  const double* xbd = N_VGetArrayPointer(r.xb);
+  for (std::size_t k = 0; k < r.active.size(); ++k) xd[r.active[k]] = xbd[k];
+  return r.last;
+}
+
+sunindextype reduced_lastflag(SUNLinearSolver S) { return reduced(S).last; }
+
+int reduced_free(SUNLinearSolver S) {
+  if (!S) return 0;
+  if (S->content) {
+    reduced(S).release();
+    delete static_cast<ReducedKlu*>(S->content);
+    S->content = nullptr;
+  }
+  SUNLinSolFreeEmpty(S);
+  return 0;
+}
+
+SUNLinearSolver reduced_klu_solver(SUNContext ctx) {
+  SUNLinearSolver S = check_ptr(SUNLinSolNewEmpty(ctx), "SUNLinSolNewEmpty");
+  auto* r = new ReducedKlu;
+  r->ctx = ctx;
+  S->content = r;
+  S->ops->gettype = reduced_type;
+  S->ops->getid = reduced_id;
+  S->ops->initialize = reduced_initialize;
+  S->ops->setup = reduced_setup;
+  S->ops->solve = reduced_solve;
+  S->ops->lastflag = reduced_lastflag;
+  S->ops->free = reduced_free;
+  return S;
+}
 
 // A direct solver of A (sparse: KLU, dense: LU) for this process's vector `y`: serial, or this
 // rank's block of a distributed state.
@@ -179,7 +307,7 @@ NewtonLinearSystem make_newton_linear_system(const Model& m, N_Vector y, const s
   } else {
     s.A = check_ptr(SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix");
   }
-  s.ls = direct_solver(d, y, s.A, ctx);
+  s.ls = linear_solver == "klu" && !d ? reduced_klu_solver(ctx) : direct_solver(d, y, s.A, ctx);
   s.model_jacobian = linear_solver == "klu" || (have_jac && jacobian == "model");
   if (s.model_jacobian && cb.jac.rows == 0) cb.jac = m.jacobian_pattern(cb.jac_part);
   return s;

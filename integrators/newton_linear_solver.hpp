@@ -1,6 +1,8 @@
 // The matrix and linear solver of the Newton iteration of the implicit methods (ARKStep DIRK /
 // IMEX, CVODE BDF), on A = I - gamma J with J = d f_part / d y:
-//   klu    SUNDIALS' KLU on a CSR matrix with the model's Jacobian pattern;
+//   klu    KLU on a CSR matrix with the model's Jacobian pattern; on a serial state only on the
+//          rows that J couples (the others are diagonal: the coupled model's fluid and mesh rows
+//          of its structure-only implicit part), on ranks SUNDIALS' KLU on the rank's block;
 //   dense  SUNDIALS' dense LU (the model's Jacobian, or difference quotients);
 //   gmres  matrix-free Newton-Krylov: SUNDIALS' SPGMR on A v = v - gamma J v, where J v is the
 //          integrator's own difference quotient (f(y + s v) - f(y)) / s (ARKODE and CVODE

@@ -23,6 +23,7 @@
 #include "core/errors.hpp"
 #include "core/model.hpp"
 #include "core/sparse.hpp"
+#include "threaded_vector.hpp"
 
 namespace dela::sundials {
 
@@ -63,7 +64,8 @@ inline std::span<double> view_mut(N_Vector v) { return {N_VGetArrayPointer(v), l
 // The state vector of a model: serial, or SUNDIALS' parallel vector over the model's
 // communicator (Model::distribution), so that every norm the integrator takes is global. The
 // implicit methods' linear solver on a distributed state: newton_linear_solver.hpp.
-inline N_Vector new_state_vector(const Model& m, sunindextype n, SUNContext ctx) {
+// `threaded` = false: SUNDIALS' serial vector even for a long state (integrator.vector = serial).
+inline N_Vector new_state_vector(const Model& m, sunindextype n, SUNContext ctx, bool threaded = true) {
   if (const auto d = m.distribution()) {
 #ifdef DELA_MPI
     return check_ptr(N_VNew_Parallel(*static_cast<const MPI_Comm*>(d->comm), n,
@@ -73,7 +75,8 @@ inline N_Vector new_state_vector(const Model& m, sunindextype n, SUNContext ctx)
     throw std::runtime_error("a distributed model in a build without MPI (configure with -DDELA_MPI=ON)");
 #endif
   }
-  return check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial");
+  if (!threaded) return check_ptr(N_VNew_Serial(n, ctx), "N_VNew_Serial");
+  return new_state_vector_serial(n, ctx);  // threaded_vector.hpp
 }
 
 // Exceptions thrown inside callbacks are caught there and kept here:

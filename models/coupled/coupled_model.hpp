@@ -97,6 +97,8 @@ class CoupledModel : public Model {
   bool has_jacobian(RhsPart part) const override;
   CsrMatrix jacobian_pattern(RhsPart part) const override;
   void jacobian(RhsPart part, double t, std::span<const double> y, CsrMatrix& J) override;
+  // The linear plate (dead loads): f_I is linear with a fixed Jacobian.
+  bool implicit_part_is_linear() const override { return has_split() && dyn_->implicit_part_is_linear(); }
   std::string time_label() const override { return "t [s]"; }
   std::vector<std::string> diagnostic_names() const override;
   void diagnostics(double t, std::span<const double> y, std::span<double> out) const override;

@@ -98,6 +98,11 @@ class PlateDynamics : public Model {
   bool has_jacobian(RhsPart part) const override;
   CsrMatrix jacobian_pattern(RhsPart part) const override;
   void jacobian(RhsPart part, double t, std::span<const double> y, CsrMatrix& J) override;
+  // Linear kinematics with dead loads: f_I = [v; M^-1 (s(t) F - K0 q) - c v] (the load
+  // provider is explicit).
+  bool implicit_part_is_linear() const override {
+    return has_split() && s_->kinematics() == Kinematics::linear && !s_->has_follower_load();
+  }
 
   std::vector<std::string> diagnostic_names() const override;
   void diagnostics(double t, std::span<const double> y, std::span<double> out) const override;

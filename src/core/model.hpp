@@ -153,6 +153,9 @@ class Model {
   virtual bool has_jacobian(RhsPart /*part*/) const { return false; }
   virtual CsrMatrix jacobian_pattern(RhsPart part) const;
   virtual void jacobian(RhsPart part, double t, std::span<const double> y, CsrMatrix& J);
+  // True if rhs_implicit is affine in y, f_I = J y + g(t), with J = jacobian(implicit_part) the
+  // same at every (t, y): IMEX then solves each stage with one Newton step.
+  virtual bool implicit_part_is_linear() const { return false; }
 
   // --- Hints, diagnostics, monitors --------------------------------------------------
   virtual double stable_step(double /*t*/, std::span<const double> /*y*/) const {

@@ -461,6 +461,7 @@ class Monitored final : public Model {
     m_.rhs_implicit(t, y, f);
   }
   bool has_jacobian(RhsPart p) const override { return m_.has_jacobian(p); }
+  bool implicit_part_is_linear() const override { return m_.implicit_part_is_linear(); }
   CsrMatrix jacobian_pattern(RhsPart p) const override { return m_.jacobian_pattern(p); }
   void jacobian(RhsPart p, double t, std::span<const double> y, CsrMatrix& J) override {
     m_.jacobian(p, t, y, J);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -270,8 +271,11 @@ std::filesystem::path cached_gmsh(const std::filesystem::path& geo,
   std::filesystem::create_directories(cache_dir);
   const auto msh = cache_dir / (geo.stem().string() + "_" + hash + ".msh");
   if (std::filesystem::exists(msh)) return msh;
-  // gmsh writes a temporary name; the rename makes concurrent runs safe.
-  const auto tmp = cache_dir / (msh.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // gmsh writes a temporary name of its own, per process and per call (the rows of a validation
+  // mesh the same file on several threads); the rename makes concurrent runs safe.
+  static std::atomic<long> calls{0};
+  const auto tmp = cache_dir / (msh.filename().string() + ".tmp" + std::to_string(::getpid()) + "_" +
+                                std::to_string(calls++));
   run_gmsh(geo, tmp, numbers);
   std::filesystem::rename(tmp, msh);
   std::error_code ec;

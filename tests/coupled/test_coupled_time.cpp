@@ -153,6 +153,27 @@ TEST(CoupledTime, ImexNativeAndExplicitSchemesConvergeAtTheirOrdersOnTheWholeSys
   erk_order();
 }
 
+// The linear plate's implicit part is linear (integrator.linearly_implicit = auto): one Newton
+// step per implicit stage (ARK436L2SA: stages 2-6), the Jacobian evaluated once, and the same
+// stages as the iterated Newton solve to its tolerance (rtol 1e-10). The corotational plate
+// is not linear and keeps iterating.
+TEST(CoupledTime, LinearPlateTakesOneNewtonStepPerImplicitStage) {
+  const std::string imex = "method = imex\ntable = ARKODE_ARK436L2SA_DIRK_6_3_4\nlinear_solver = klu\n"
+                           "rtol = 1e-10\natol = 1e-13\ndt = 5e-5";
+  const CaseResult lin = run(box_case(imex));
+  const CaseResult full = run(box_case(imex), {"integrator.linearly_implicit=off"});
+  EXPECT_EQ(lin.stats.newton_iters, 5 * lin.stats.steps);
+  EXPECT_EQ(lin.stats.jac_evals, 1);
+  EXPECT_GT(full.stats.newton_iters, lin.stats.newton_iters);
+  const Blocks& b = blocks();
+  EXPECT_LT(rel(lin, full, b.structure, nullptr), 1e-8);
+  EXPECT_LT(rel(lin, full, b.fluid, &b.y0), 1e-8);
+  EXPECT_NE(lin.integrator.find("linearly implicit"), std::string::npos) << lin.integrator;
+  EXPECT_EQ(full.integrator.find("linearly implicit"), std::string::npos) << full.integrator;
+  const CaseResult corot = run(box_case(imex), {"plate_fe.structure=corotational"});
+  EXPECT_EQ(corot.integrator.find("linearly implicit"), std::string::npos) << corot.integrator;
+}
+
 // The hint is min(fluid, structure); omega_max is the top of the spectrum (a wrong factor in
 // the power iteration or the unit would move it well off the dense eigenvalue).
 TEST(CoupledTime, StableStepHintCombinesFluidAndStructure) {

@@ -3,3 +3,9 @@ dela_add_test(test_order_implicit SOURCES test_order_implicit.cpp LABELS verific
 dela_add_test(test_integrator_behaviour SOURCES test_integrator_behaviour.cpp LABELS unit)
 dela_add_test(test_stable_step SOURCES test_stable_step.cpp LABELS verification)
 dela_add_test(test_work_precision SOURCES test_work_precision.cpp LABELS verification)
+set(_omp "")
+if(OpenMP_CXX_FOUND)
+  set(_omp OpenMP::OpenMP_CXX)  # the reductions on 1 and 2 threads
+endif()
+dela_add_test(test_threaded_vector SOURCES test_threaded_vector.cpp LABELS unit LIBS SUNDIALS::nvecserial_shared ${_omp})
+dela_add_test(test_newton_linear_solver SOURCES test_newton_linear_solver.cpp LABELS unit LIBS SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunlinsolklu_shared)
