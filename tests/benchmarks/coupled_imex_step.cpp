@@ -8,10 +8,10 @@
 // Each variant runs input/coupled_m6_plate_wing.cfg at the neutral thickness h/c_r = 0.025 from
 // the freestream to t_end; it prints steps, Newton iterations, the integrator's wall time per
 // step and the ratio to the first variant, and the four-cycle projection at a given mean step.
-//   build/bin/bench_coupled_imex_step [t_end=0.001] [mean_step=4.6e-5] [section.key=value ...]
-// mean_step: the mean IMEX step over the flutter (4.6e-5 s at rtol 1e-4 between t = 8 and 12 ms,
-// validation/coupled_onera_m6/README.md); the start-up's steps are smaller. Run it from the
-// source tree's root with the machine otherwise idle.
+//   build/bin/bench_coupled_imex_step [t_end=0.001] [mean_step=3.8e-5] [section.key=value ...]
+// mean_step: the mean IMEX step over the flutter (3.8e-5 s at the case's rtol 1e-5 between
+// t = 0.04 and 0.06 s, validation/coupled_onera_m6/README.md); the start-up's steps are smaller,
+// so the start-up window prices a step, not the run. Run it with the machine otherwise idle.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,7 +24,7 @@ using namespace dela;
 
 int main(int argc, char** argv) {
   const double t_end = argc > 1 ? std::atof(argv[1]) : 1e-3;
-  const double mean_step = argc > 2 ? std::atof(argv[2]) : 4.6e-5;
+  const double mean_step = argc > 2 ? std::atof(argv[2]) : 3.8e-5;
   std::vector<std::string> common = {"run.t_end=" + std::to_string(t_end), "coupled_wing.h_over_cr=0.025",
                                      "euler.threads=2", "run.progress_s=0"};
   for (int i = 3; i < argc; ++i) common.emplace_back(argv[i]);
