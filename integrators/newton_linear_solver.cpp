@@ -15,6 +15,36 @@ using sundials::check_ptr;
 
 namespace {
 
+// A direct (matrix-based) SUNLinearSolver of ours around a C++ object of type Content, which has
+// initialize(), setup(A), solve(A, x, b, tol) and the last flag `last`; freeing the solver
+// deletes the object.
+template <class Content>
+Content& of(SUNLinearSolver S) {
+  return *static_cast<Content*>(S->content);
+}
+template <class Content>
+SUNLinearSolver custom_direct_solver(SUNContext ctx, std::unique_ptr<Content> c) {
+  SUNLinearSolver S = check_ptr(SUNLinSolNewEmpty(ctx), "SUNLinSolNewEmpty");
+  S->content = c.release();
+  SUNLinearSolver_Ops o = S->ops;
+  o->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+  o->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+  o->initialize = [](SUNLinearSolver s) { return of<Content>(s).initialize(); };
+  o->setup = [](SUNLinearSolver s, SUNMatrix A) { return of<Content>(s).setup(A); };
+  o->solve = [](SUNLinearSolver s, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
+    return of<Content>(s).solve(A, x, b, tol);
+  };
+  o->lastflag = [](SUNLinearSolver s) -> sunindextype { return of<Content>(s).last; };
+  o->free = [](SUNLinearSolver s) {
+    if (!s) return 0;
+    delete static_cast<Content*>(s->content);
+    s->content = nullptr;
+    SUNLinSolFreeEmpty(s);
+    return 0;
+  };
+  return S;
+}
+
 #ifdef DELA_MPI
 // A SUNLinearSolver around a rank's own direct solver (KLU or dense LU) of its block: the same
 // calls, their flags agreed over the ranks.
@@ -22,37 +52,21 @@ struct RankBlockSolver {
   SUNLinearSolver klu = nullptr;  // KLU or dense
   MPI_Comm comm = MPI_COMM_NULL;
   int last = 0;
-};
-
-RankBlockSolver& content(SUNLinearSolver S) { return *static_cast<RankBlockSolver*>(S->content); }
-
-// The worst flag of all ranks: any unrecoverable (< 0) wins, then any recoverable (> 0).
-int agreed(SUNLinearSolver S, int flag) {
-  int mine[2] = {flag, -flag}, all[2];
-  MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MIN, content(S).comm);
-  content(S).last = all[0] < 0 ? all[0] : -all[1];
-  return content(S).last;
-}
-
-SUNLinearSolver_Type block_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID block_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int block_initialize(SUNLinearSolver S) { return agreed(S, SUNLinSolInitialize(content(S).klu)); }
-int block_setup(SUNLinearSolver S, SUNMatrix A) { return agreed(S, SUNLinSolSetup(content(S).klu, A)); }
-int block_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol) {
-  // KLU solves in place on x's data: the local part of the parallel vector.
-  return agreed(S, SUNLinSolSolve(content(S).klu, A, x, b, tol));
-}
-sunindextype block_lastflag(SUNLinearSolver S) { return content(S).last; }
-int block_free(SUNLinearSolver S) {
-  if (!S) return 0;
-  if (S->content) {
-    SUNLinSolFree(content(S).klu);
-    delete static_cast<RankBlockSolver*>(S->content);
-    S->content = nullptr;
+  RankBlockSolver(SUNLinearSolver k, MPI_Comm c) : klu(k), comm(c) {}
+  RankBlockSolver(const RankBlockSolver&) = delete;
+  RankBlockSolver& operator=(const RankBlockSolver&) = delete;
+  ~RankBlockSolver() { SUNLinSolFree(klu); }
+  // The worst flag of all ranks: any unrecoverable (< 0) wins, then any recoverable (> 0).
+  int agreed(int flag) {
+    int mine[2] = {flag, -flag}, all[2];
+    MPI_Allreduce(mine, all, 2, MPI_INT, MPI_MIN, comm);
+    return last = all[0] < 0 ? all[0] : -all[1];
   }
-  SUNLinSolFreeEmpty(S);
-  return 0;
-}
+  int initialize() { return agreed(SUNLinSolInitialize(klu)); }
+  int setup(SUNMatrix A) { return agreed(SUNLinSolSetup(klu, A)); }
+  // KLU solves in place on x's data: the local part of the parallel vector.
+  int solve(SUNMatrix A, N_Vector x, N_Vector b, realtype tol) { return agreed(SUNLinSolSolve(klu, A, x, b, tol)); }
+};
 
 // KLU (sparse A) or dense LU (dense A) on this rank's block (n_local square). SUNLinSol_KLU and
 // SUNLinSol_Dense accept only serial vectors, which they check once at construction; their
@@ -64,20 +78,7 @@ SUNLinearSolver rank_block_solver(const StateDistribution& d, SUNMatrix A, sunin
   SUNLinearSolver klu = sparse ? SUNLinSol_KLU(local, A, ctx) : SUNLinSol_Dense(local, A, ctx);
   N_VDestroy(local);
   check_ptr(klu, sparse ? "SUNLinSol_KLU" : "SUNLinSol_Dense");
-  SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
-  if (!S) {
-    SUNLinSolFree(klu);
-    check_ptr(S, "SUNLinSolNewEmpty");
-  }
-  S->content = new RankBlockSolver{klu, *static_cast<const MPI_Comm*>(d.comm), 0};
-  S->ops->gettype = block_type;
-  S->ops->getid = block_id;
-  S->ops->initialize = block_initialize;
-  S->ops->setup = block_setup;
-  S->ops->solve = block_solve;
-  S->ops->lastflag = block_lastflag;
-  S->ops->free = block_free;
-  return S;
+  return custom_direct_solver(ctx, std::make_unique<RankBlockSolver>(klu, *static_cast<const MPI_Comm*>(d.comm)));
 }
 #endif
 
@@ -89,29 +90,38 @@ SUNLinearSolver rank_block_solver(const StateDistribution& d, SUNMatrix A, sunin
 // The coupled model's structure block is a thousand of its 2.3e5 rows: the factorization and
 // the solves no longer run over the fluid's identity rows. With every row active (a plate or a
 // modal model alone), A_B is A entry for entry and the solves are SUNDIALS' KLU on it.
-struct ReducedKlu {
-  std::vector<sunindextype> active;  // A's row of block row k
-  std::vector<sunindextype> src;     // A's value index of each block value
-  std::vector<double> d;             // A_ii of every row (used for the inactive ones)
-  sunindextype pattern_nnz = -1;     // A's nnz when the block was built
-  SUNMatrix B = nullptr;
-  SUNLinearSolver klu = nullptr;
-  N_Vector xb = nullptr, bb = nullptr;
-  SUNContext ctx = nullptr;
+class ReducedKlu {
+ public:
   int last = 0;
+  explicit ReducedKlu(SUNContext ctx) : ctx_(ctx) {}
+  ReducedKlu(const ReducedKlu&) = delete;
+  ReducedKlu& operator=(const ReducedKlu&) = delete;
+  ~ReducedKlu() { release(); }
+  int initialize() { return 0; }
+  int setup(SUNMatrix A);
+  int solve(SUNMatrix A, N_Vector x, N_Vector b, realtype tol);
+
+ private:
   void release() {
-    if (klu) SUNLinSolFree(klu), klu = nullptr;
-    if (B) SUNMatDestroy(B), B = nullptr;
-    if (xb) N_VDestroy(xb), xb = nullptr;
-    if (bb) N_VDestroy(bb), bb = nullptr;
+    if (klu_) SUNLinSolFree(klu_), klu_ = nullptr;
+    if (B_) SUNMatDestroy(B_), B_ = nullptr;
+    if (xb_) N_VDestroy(xb_), xb_ = nullptr;
+    if (bb_) N_VDestroy(bb_), bb_ = nullptr;
   }
+  void build_block(SUNMatrix A);
+  SUNContext ctx_;
+  std::vector<sunindextype> active_;  // A's row of block row k
+  std::vector<sunindextype> src_;     // A's value index of each block value
+  std::vector<double> d_;             // A_ii of every row (used for the inactive ones)
+  sunindextype pattern_nnz_ = -1;     // A's nnz when the block was built
+  SUNMatrix B_ = nullptr;
+  SUNLinearSolver klu_ = nullptr;
+  N_Vector xb_ = nullptr, bb_ = nullptr;
 };
 
-ReducedKlu& reduced(SUNLinearSolver S) { return *static_cast<ReducedKlu*>(S->content); }
-
 // The active set and the block's pattern from A's (CSR) pattern.
-void build_block(ReducedKlu& r, SUNMatrix A) {
-  r.release();
+void ReducedKlu::build_block(SUNMatrix A) {
+  release();
   const sunindextype n = SUNSparseMatrix_Rows(A);
   const sunindextype* rp = SUNSparseMatrix_IndexPointers(A);
   const sunindextype* ci = SUNSparseMatrix_IndexValues(A);
@@ -120,92 +130,57 @@ void build_block(ReducedKlu& r, SUNMatrix A) {
     for (sunindextype k = rp[i]; k < rp[i + 1]; ++k)
       if (ci[k] != i) on[std::size_t(i)] = on[std::size_t(ci[k])] = 1;
   std::vector<sunindextype> block_of(std::size_t(n), -1);
-  r.active.clear();
+  active_.clear();
   for (sunindextype i = 0; i < n; ++i)
-    if (on[std::size_t(i)]) block_of[std::size_t(i)] = sunindextype(r.active.size()), r.active.push_back(i);
-  const auto m = sunindextype(r.active.size());
-  r.src.clear();
+    if (on[std::size_t(i)]) block_of[std::size_t(i)] = sunindextype(active_.size()), active_.push_back(i);
+  const auto m = sunindextype(active_.size());
+  src_.clear();
   std::vector<sunindextype> brp{0}, bci;
-  for (sunindextype i : r.active) {
-    for (sunindextype k = rp[i]; k < rp[i + 1]; ++k) bci.push_back(block_of[std::size_t(ci[k])]), r.src.push_back(k);
+  for (sunindextype i : active_) {
+    for (sunindextype k = rp[i]; k < rp[i + 1]; ++k) bci.push_back(block_of[std::size_t(ci[k])]), src_.push_back(k);
     brp.push_back(sunindextype(bci.size()));
   }
-  r.pattern_nnz = rp[n];
-  r.d.assign(std::size_t(n), 1.0);
+  pattern_nnz_ = rp[n];
+  d_.assign(std::size_t(n), 1.0);
   if (m == 0) return;
-  r.B = check_ptr(SUNSparseMatrix(m, m, std::max<sunindextype>(sunindextype(bci.size()), 1), CSR_MAT, r.ctx), "SUNSparseMatrix");
-  std::copy(brp.begin(), brp.end(), SUNSparseMatrix_IndexPointers(r.B));
-  std::copy(bci.begin(), bci.end(), SUNSparseMatrix_IndexValues(r.B));
-  r.xb = check_ptr(N_VNew_Serial(m, r.ctx), "N_VNew_Serial");
-  r.bb = check_ptr(N_VNew_Serial(m, r.ctx), "N_VNew_Serial");
-  r.klu = check_ptr(SUNLinSol_KLU(r.xb, r.B, r.ctx), "SUNLinSol_KLU");
-  check(SUNLinSolInitialize(r.klu), "SUNLinSolInitialize");
+  B_ = check_ptr(SUNSparseMatrix(m, m, std::max<sunindextype>(sunindextype(bci.size()), 1), CSR_MAT, ctx_), "SUNSparseMatrix");
+  std::copy(brp.begin(), brp.end(), SUNSparseMatrix_IndexPointers(B_));
+  std::copy(bci.begin(), bci.end(), SUNSparseMatrix_IndexValues(B_));
+  xb_ = check_ptr(N_VNew_Serial(m, ctx_), "N_VNew_Serial");
+  bb_ = check_ptr(N_VNew_Serial(m, ctx_), "N_VNew_Serial");
+  klu_ = check_ptr(SUNLinSol_KLU(xb_, B_, ctx_), "SUNLinSol_KLU");
+  check(SUNLinSolInitialize(klu_), "SUNLinSolInitialize");
 }
 
-SUNLinearSolver_Type reduced_type(SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; }
-SUNLinearSolver_ID reduced_id(SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; }
-int reduced_initialize(SUNLinearSolver) { return 0; }
-
-int reduced_setup(SUNLinearSolver S, SUNMatrix A) {
-  ReducedKlu& r = reduced(S);
+int ReducedKlu::setup(SUNMatrix A) {
   const sunindextype n = SUNSparseMatrix_Rows(A);
   const sunindextype* rp = SUNSparseMatrix_IndexPointers(A);
-  if (rp[n] != r.pattern_nnz) build_block(r, A);  // first setup (SUNMatScaleAddI keeps the pattern)
+  if (rp[n] != pattern_nnz_) build_block(A);  // first setup (SUNMatScaleAddI keeps the pattern)
   const sunindextype* ci = SUNSparseMatrix_IndexValues(A);
   const double* v = SUNSparseMatrix_Data(A);
   for (sunindextype i = 0; i < n; ++i)
     if (rp[i + 1] - rp[i] == 1 && ci[rp[i]] == i) {
-      if (v[rp[i]] == 0.0) return r.last = int(i + 1);  // singular: recoverable (a smaller step)
-      r.d[std::size_t(i)] = v[rp[i]];
+      if (v[rp[i]] == 0.0) return last = int(i + 1);  // singular: recoverable (a smaller step)
+      d_[std::size_t(i)] = v[rp[i]];
     }
-  if (!r.B) return r.last = 0;
-  double* bv = SUNSparseMatrix_Data(r.B);
-  for (std::size_t k = 0; k < r.src.size(); ++k) bv[k] = v[r.src[k]];
-  return r.last = SUNLinSolSetup(r.klu, r.B);
+  if (!B_) return last = 0;
+  double* bv = SUNSparseMatrix_Data(B_);
+  for (std::size_t k = 0; k < src_.size(); ++k) bv[k] = v[src_[k]];
+  return last = SUNLinSolSetup(klu_, B_);
 }
 
-int reduced_solve(SUNLinearSolver S, SUNMatrix, N_Vector x, N_Vector b, realtype tol) {
-  ReducedKlu& r = reduced(S);
-  const auto n = sunindextype(r.d.size());
+int ReducedKlu::solve(SUNMatrix, N_Vector x, N_Vector b, realtype tol) {
+  const auto n = sunindextype(d_.size());
   const double* bd = N_VGetArrayPointer(b);
   double* xd = N_VGetArrayPointer(x);
-  const double* dd = r.d.data();
-  for (sunindextype i = 0; i < n; ++i) xd[i] = bd[i] / dd[i];  // d = 1 on the active rows: overwritten below
-  if (!r.B) return r.last = 0;
-  double* bbd = N_VGetArrayPointer(r.bb);
-  for (std::size_t k = 0; k < r.active.size(); ++k) bbd[k] = bd[r.active[k]];
-  r.last = SUNLinSolSolve(r.klu, r.B, r.xb, r.bb, tol);
-  const double* xbd = N_VGetArrayPointer(r.xb);
-  for (std::size_t k = 0; k < r.active.size(); ++k) xd[r.active[k]] = xbd[k];
-  return r.last;
-}
-
-sunindextype reduced_lastflag(SUNLinearSolver S) { return reduced(S).last; }
-
-int reduced_free(SUNLinearSolver S) {
-  if (!S) return 0;
-  if (S->content) {
-    reduced(S).release();
-    delete static_cast<ReducedKlu*>(S->content);
-    S->content = nullptr;
-  }
-  SUNLinSolFreeEmpty(S);
-  return 0;
-}
-
-SUNLinearSolver reduced_klu_solver(SUNContext ctx) {
-  SUNLinearSolver S = check_ptr(SUNLinSolNewEmpty(ctx), "SUNLinSolNewEmpty");
-  auto* r = new ReducedKlu;
-  r->ctx = ctx;
-  S->content = r;
-  S->ops->gettype = reduced_type;
-  S->ops->getid = reduced_id;
-  S->ops->initialize = reduced_initialize;
-  S->ops->setup = reduced_setup;
-  S->ops->solve = reduced_solve;
-  S->ops->lastflag = reduced_lastflag;
-  S->ops->free = reduced_free;
-  return S;
+  for (sunindextype i = 0; i < n; ++i) xd[i] = bd[i] / d_[std::size_t(i)];  // active rows: overwritten below
+  if (!B_) return last = 0;
+  double* bbd = N_VGetArrayPointer(bb_);
+  for (std::size_t k = 0; k < active_.size(); ++k) bbd[k] = bd[active_[k]];
+  last = SUNLinSolSolve(klu_, B_, xb_, bb_, tol);
+  const double* xbd = N_VGetArrayPointer(xb_);
+  for (std::size_t k = 0; k < active_.size(); ++k) xd[active_[k]] = xbd[k];
+  return last;
 }
 
 // A direct solver of A (sparse: KLU, dense: LU) for this process's vector `y`: serial, or this
@@ -307,7 +282,8 @@ NewtonLinearSystem make_newton_linear_system(const Model& m, N_Vector y, const s
   } else {
     s.A = check_ptr(SUNDenseMatrix(n, n, ctx), "SUNDenseMatrix");
   }
-  s.ls = linear_solver == "klu" && !d ? reduced_klu_solver(ctx) : direct_solver(d, y, s.A, ctx);
+  s.ls = linear_solver == "klu" && !d ? custom_direct_solver(ctx, std::make_unique<ReducedKlu>(ctx))
+                                       : direct_solver(d, y, s.A, ctx);
   s.model_jacobian = linear_solver == "klu" || (have_jac && jacobian == "model");
   if (s.model_jacobian && cb.jac.rows == 0) cb.jac = m.jacobian_pattern(cb.jac_part);
   return s;
