@@ -6,12 +6,13 @@
 // vector is N_VNew_Serial's, with the element-wise operations, the fused combinations and the
 // reductions replaced by loops shared among the threads:
 //   element-wise (z_i = a x_i + b y_i, ...): the same values as the serial vector, bit for bit;
-//   fused (z = sum_k c_k X_k, Z_j = a_j x + Y_j, ...): one pass instead of a chain of linear
-//     sums, each entry summed in k order as the serial fused operation does;
+//   fused (z = sum_k c_k X_k, Z_j = a_j x + Y_j, ...): one pass instead of the chain of linear
+//     sums that the serial vector (fused operations off) runs, each entry summed in k order as
+//     that chain does, so with its bits;
 //   reductions (sum_i (x_i w_i)^2, x.y, sum |x_i|): partial sums over fixed blocks of
 //     kBlock entries, each summed in index order, then the partials in block order. The result
-//     depends on kBlock, never on the thread count; a vector of at most kBlock entries is one
-//     block, so the small models' results are those of the serial vector, bit for bit.
+//     depends on kBlock, never on the thread count (it differs from the serial vector's single
+//     sum by round-off, test_threaded_vector: 1e-13).
 // The operations not replaced in make_threaded stay serial. Clones (N_VClone) keep the
 // operations, so every work vector the integrator makes is threaded too. A state shorter than
 // kParallelMin entries gets the plain serial vector (threads would cost more than they save),
@@ -28,7 +29,7 @@ inline constexpr sunindextype kParallelMin = 16384;
 // A serial vector of length n, with the threaded operations if n >= kParallelMin.
 N_Vector new_state_vector_serial(sunindextype n, SUNContext ctx);
 // Replaces the operations of serial vector v with the threaded ones (in place), whatever its
-// length (the tests use it on short vectors).
+// length.
 void make_threaded(N_Vector v);
 
 }  // namespace dela::sundials
