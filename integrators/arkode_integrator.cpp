@@ -51,6 +51,7 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
   release();
   cb_.model = &m;
   cb_.guard = {};
+  linear_ = false;
   t_ = t0;
   wall_ = 0.0;
   const auto n = static_cast<sunindextype>(y0.size());
@@ -135,9 +136,11 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
           "ARKStepSetInitStep");
 }
 
+// Only with an exact Jacobian (the model's, through KLU or dense LU): one Newton step with a
+// difference-quotient or Krylov solve would leave that solve's error in every stage.
 bool ArkodeIntegrator::linearly_implicit(const Model& m) const {
-  return opt_.method == "imex" && opt_.linearly_implicit == "auto" && m.implicit_part_is_linear() &&
-         opt_.linear_solver != "gmres";
+  const bool exact = opt_.linear_solver == "klu" || (opt_.linear_solver == "dense" && opt_.jacobian == "model");
+  return opt_.method == "imex" && opt_.linearly_implicit == "auto" && m.implicit_part_is_linear() && exact;
 }
 
 void ArkodeIntegrator::set_stop_time(double t) {

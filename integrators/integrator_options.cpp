@@ -68,7 +68,8 @@ void Options::bind(B& b) {
       .choice("linearly_implicit", &Options::linearly_implicit, {"auto", "off"},
               "imex: auto takes one Newton iteration per stage, with the Jacobian evaluated once "
               "and no convergence test, when the model's implicit part is linear with a fixed "
-              "Jacobian (e.g. the coupled model's linear plate; ARKStepSetLinear); off always "
+              "Jacobian (e.g. the coupled model's linear plate; ARKStepSetLinear) and the solver "
+              "uses the model's Jacobian (klu, or dense with jacobian = model); off always "
               "iterates")
       .integer("max_order", &Options::max_order,
                "CVODE maximum order (0: method default, 5 BDF / 12 Adams)", Range::closed(0, 12))
