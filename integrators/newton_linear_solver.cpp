@@ -113,6 +113,7 @@ class ReducedKlu {
   std::vector<sunindextype> active_;  // A's row of block row k
   std::vector<sunindextype> src_;     // A's value index of each block value
   std::vector<double> d_;             // A_ii of every row (used for the inactive ones)
+  std::vector<sunindextype> diag_;    // the rows that hold their diagonal only
   sunindextype pattern_nnz_ = -1;     // A's nnz when the block was built
   SUNMatrix B_ = nullptr;
   SUNLinearSolver klu_ = nullptr;
@@ -142,6 +143,9 @@ void ReducedKlu::build_block(SUNMatrix A) {
   }
   pattern_nnz_ = rp[n];
   d_.assign(std::size_t(n), 1.0);
+  diag_.clear();
+  for (sunindextype i = 0; i < n; ++i)
+    if (rp[i + 1] - rp[i] == 1 && ci[rp[i]] == i) diag_.push_back(i);
   if (m == 0) return;
   B_ = check_ptr(SUNSparseMatrix(m, m, std::max<sunindextype>(sunindextype(bci.size()), 1), CSR_MAT, ctx_), "SUNSparseMatrix");
   std::copy(brp.begin(), brp.end(), SUNSparseMatrix_IndexPointers(B_));
@@ -156,13 +160,11 @@ int ReducedKlu::setup(SUNMatrix A) {
   const sunindextype n = SUNSparseMatrix_Rows(A);
   const sunindextype* rp = SUNSparseMatrix_IndexPointers(A);
   if (rp[n] != pattern_nnz_) build_block(A);  // first setup (SUNMatScaleAddI keeps the pattern)
-  const sunindextype* ci = SUNSparseMatrix_IndexValues(A);
   const double* v = SUNSparseMatrix_Data(A);
-  for (sunindextype i = 0; i < n; ++i)
-    if (rp[i + 1] - rp[i] == 1 && ci[rp[i]] == i) {
-      if (v[rp[i]] == 0.0) return last = int(i + 1);  // singular: recoverable (a smaller step)
-      d_[std::size_t(i)] = v[rp[i]];
-    }
+  for (sunindextype i : diag_) {
+    if (v[rp[i]] == 0.0) return last = int(i + 1);  // singular: recoverable (a smaller step)
+    d_[std::size_t(i)] = v[rp[i]];
+  }
   if (!B_) return last = 0;
   double* bv = SUNSparseMatrix_Data(B_);
   for (std::size_t k = 0; k < src_.size(); ++k) bv[k] = v[src_[k]];

@@ -1,11 +1,12 @@
 // The threaded state vector (integrators/threaded_vector.hpp) against SUNDIALS' serial one:
-// element-wise and fused operations give the serial vector's bits, reductions agree to
-// round-off and give the same bits on 1 and 2 threads, clones keep the operations, and a short
-// state gets the plain serial vector.
+// element-wise and fused operations give the serial vector's bits, reductions agree within the
+// summation error bound and give the same bits on 1 and 2 threads, clones keep the operations,
+// and a short state gets the plain serial vector.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -114,11 +115,20 @@ TEST_F(ThreadedVector, ReductionsAgreeWithSerialAndNotWithTheThreadCount) {
 #ifdef _OPENMP
   omp_set_num_threads(threads);
 #endif
+  // Another summation order: each recursive sum of the n terms t_i is within n eps sum |t_i| of
+  // the exact one (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., Sec. 4.2), so
+  // the two differ by at most 2 n eps sum |t_i|: for the sums of positive terms that is
+  // 2 n eps times the value (n eps for the square-rooted norms), for the dot product
+  // 2 n eps |x|.|y|; a maximum has no order.
+  const double neps = double(kN) * std::numeric_limits<double>::epsilon();
+  double abs_dot = 0.0;
+  for (sunindextype i = 0; i < kN; ++i) abs_dot += std::abs(NV_Ith_S(s_[0], i) * NV_Ith_S(s_[1], i));
+  const std::vector<double> bound = {neps * rs[0], neps * rs[1], 2 * neps * abs_dot, 0.0,
+                                     2 * neps * rs[4], 2 * neps * rs[5], 2 * neps * rs[6]};
   for (std::size_t k = 0; k < rs.size(); ++k) {
-    EXPECT_NEAR(r1[k], rs[k], 1e-13 * std::abs(rs[k])) << k;  // another summation order
+    EXPECT_NEAR(r1[k], rs[k], bound[k]) << k;
     EXPECT_EQ(std::memcmp(&r1[k], &r2[k], sizeof(double)), 0) << k << ": " << r1[k] << " vs " << r2[k];
   }
-  EXPECT_EQ(r1[3], rs[3]);  // a maximum has no order
 }
 
 TEST_F(ThreadedVector, ClonesKeepTheOperationsAndShortStatesStaySerial) {
