@@ -1,6 +1,7 @@
 #include "arkode_integrator.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <arkode/arkode_arkstep.h>
@@ -29,6 +30,36 @@ ARKodeButcherTable to_arkode(const butcher::Table& t) {
                                    t.d.empty() ? nullptr : const_cast<double*>(t.d.data()));
 }
 
+// ARKODE's explicit stability function: the model's stable-step hint of the explicitly
+// integrated part, scaled so that ARKODE's cap (its CFL fraction times this value) is
+// opt.cfl times the hint. SUNDIALS 6.4 refuses a fraction >= 1, so the fraction stays at
+// kCflFraction and the scale goes into the value. A state whose hint cannot be computed (a
+// non-physical one) sets no cap: the next right-hand side reports it; any other error stops
+// the solver and is re-thrown after it (CallbackGuard).
+constexpr double kCflFraction = 0.5;
+
+}  // namespace
+
+struct StabilityCap {
+  const Model* model = nullptr;
+  sundials::CallbackGuard* guard = nullptr;
+  bool explicit_part = false;  // imex: rhs_explicit's hint; erk: the whole rhs's
+  double cfl = 0.0;
+};
+
+namespace {
+
+int stability_fn(N_Vector y, double t, double* hstab, void* data) {
+  const auto* cap = static_cast<const StabilityCap*>(data);
+  *hstab = -1.0;  // ARKODE: no cap on this step
+  const int r = (*cap->guard)([&] {
+    const auto ys = sundials::view(y);
+    const double h = cap->explicit_part ? cap->model->explicit_stable_step(t, ys) : cap->model->stable_step(t, ys);
+    if (std::isfinite(h) && h > 0) *hstab = cap->cfl / kCflFraction * h;
+  });
+  return r > 0 ? 0 : r;
+}
+
 }  // namespace
 
 ArkodeIntegrator::ArkodeIntegrator(Options opt) : opt_(std::move(opt)) {}
@@ -42,6 +73,7 @@ void ArkodeIntegrator::release() {
   }
   if (ls_) SUNLinSolFree(ls_), ls_ = nullptr;
   prec_.reset(), cb_.prec = nullptr;
+  cap_.reset();
   if (A_) SUNMatDestroy(A_), A_ = nullptr;
   if (y_) N_VDestroy(y_), y_ = nullptr;
   mem_ = nullptr;
@@ -70,10 +102,17 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
     check(ERKStepSetMaxNumSteps(mem_, opt_.max_steps), "ERKStepSetMaxNumSteps");
     if (opt_.dense_output_degree > 0)
       check(ERKStepSetInterpolantDegree(mem_, opt_.dense_output_degree), "ERKStepSetInterpolantDegree");
-    if (fixed) check(ERKStepSetFixedStep(mem_, opt_.dt), "ERKStepSetFixedStep");
-    else if (h0 > 0 || opt_.initial_dt > 0)
-      check(ERKStepSetInitStep(mem_, opt_.initial_dt > 0 ? opt_.initial_dt : h0),
-            "ERKStepSetInitStep");
+    if (fixed) {
+      check(ERKStepSetFixedStep(mem_, opt_.dt), "ERKStepSetFixedStep");
+      return;
+    }
+    check(ERKStepSetFixedStepBounds(mem_, 1.0, opt_.step_hold), "ERKStepSetFixedStepBounds");
+    if (capped()) {
+      cap_ = std::make_unique<StabilityCap>(StabilityCap{&m, &cb_.guard, false, opt_.cfl});
+      check(ERKStepSetStabilityFn(mem_, stability_fn, cap_.get()), "ERKStepSetStabilityFn");
+      check(ERKStepSetCFLFraction(mem_, kCflFraction), "ERKStepSetCFLFraction");
+    }
+    if (const double h = first_step(t0, h0); h > 0) check(ERKStepSetInitStep(mem_, h), "ERKStepSetInitStep");
     return;
   }
 
@@ -130,10 +169,29 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
   check(ARKStepSetMaxNumSteps(mem_, opt_.max_steps), "ARKStepSetMaxNumSteps");
   if (opt_.dense_output_degree > 0)  // every ARKStep method (erk, dirk, imex)
     check(ARKStepSetInterpolantDegree(mem_, opt_.dense_output_degree), "ARKStepSetInterpolantDegree");
-  if (fixed) check(ARKStepSetFixedStep(mem_, opt_.dt), "ARKStepSetFixedStep");
-  else if (h0 > 0 || opt_.initial_dt > 0)
-    check(ARKStepSetInitStep(mem_, opt_.initial_dt > 0 ? opt_.initial_dt : h0),
-          "ARKStepSetInitStep");
+  if (fixed) {
+    check(ARKStepSetFixedStep(mem_, opt_.dt), "ARKStepSetFixedStep");
+    return;
+  }
+  check(ARKStepSetFixedStepBounds(mem_, 1.0, opt_.step_hold), "ARKStepSetFixedStepBounds");
+  if (capped()) {
+    cap_ = std::make_unique<StabilityCap>(StabilityCap{&m, &cb_.guard, opt_.method == "imex", opt_.cfl});
+    check(ARKStepSetStabilityFn(mem_, stability_fn, cap_.get()), "ARKStepSetStabilityFn");
+    check(ARKStepSetCFLFraction(mem_, kCflFraction), "ARKStepSetCFLFraction");
+  }
+  if (const double h = first_step(t0, h0); h > 0) check(ARKStepSetInitStep(mem_, h), "ARKStepSetInitStep");
+}
+
+// integrator.initial_dt, else the caller's h0 (a restart's last step), else 0 (ARKODE
+// estimates it). With the cap, at most the cap at (t0, y0): ARKODE applies its stability
+// function from the second step on.
+double ArkodeIntegrator::first_step(double t0, double h0) {
+  double h = opt_.initial_dt > 0 ? opt_.initial_dt : h0;
+  if (!cap_) return h;
+  double h_cap = -1.0;
+  if (stability_fn(y_, t0, &h_cap, cap_.get()) != 0) cb_.guard.fail("the stable-step hint", -1, t0);
+  h_cap *= kCflFraction;
+  return h_cap <= 0 ? h : h > 0 ? std::min(h, h_cap) : h_cap;
 }
 
 // Only with an exact Jacobian (the model's, through KLU or dense LU): one Newton step with a
@@ -168,11 +226,13 @@ IntegratorStats ArkodeIntegrator::stats() const {
     ERKStepGetNumStepAttempts(mem_, &v), s.attempts = v;
     ERKStepGetNumErrTestFails(mem_, &v), s.failed_steps = v;
     ERKStepGetNumRhsEvals(mem_, &v), s.rhs_evals = v;
+    if (cap_) ERKStepGetNumExpSteps(mem_, &v), s.stability_limited_steps = v;
   } else {
     ARKStepGetNumSteps(mem_, &v), s.steps = v;
     ARKStepGetNumStepAttempts(mem_, &v), s.attempts = v;
     ARKStepGetNumErrTestFails(mem_, &v), s.failed_steps = v;
     ARKStepGetNumRhsEvals(mem_, &v, &w), s.rhs_evals = v, s.rhs_evals_implicit = w;
+    if (cap_) ARKStepGetNumExpSteps(mem_, &v), s.stability_limited_steps = v;
     if (opt_.method != "erk") {
       ARKStepGetNumNonlinSolvIters(mem_, &v), s.newton_iters = v;
       ARKStepGetNumNonlinSolvConvFails(mem_, &v), s.failed_steps += v;
@@ -203,6 +263,7 @@ std::string ArkodeIntegrator::describe() const {
     s += " (" + opt_.linear_solver + (opt_.linear_solver == "gmres" ? ", preconditioner " + opt_.preconditioner : "") + ")";
   s += opt_.dt > 0 ? " fixed dt=" + format_real(opt_.dt)
                    : " adaptive rtol=" + format_real(opt_.rtol) + " atol=" + format_real(opt_.atol);
+  if (capped()) s += " step <= " + format_real(opt_.cfl) + " x stable-step hint";
   return s;
 }
 

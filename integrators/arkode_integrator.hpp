@@ -12,6 +12,8 @@
 
 namespace dela::integ {
 
+struct StabilityCap;
+
 class ArkodeIntegrator final : public Integrator {
  public:
   explicit ArkodeIntegrator(Options opt);
@@ -28,6 +30,9 @@ class ArkodeIntegrator final : public Integrator {
   void release();
   bool use_erkstep() const { return opt_.method == "erk" && opt_.backend == "erkstep"; }
   bool linearly_implicit(const Model& m) const;
+  // Adaptive erk / imex with cfl > 0: each step at most cfl x the model's stable-step hint.
+  bool capped() const { return opt_.dt <= 0.0 && opt_.cfl > 0.0 && opt_.method != "dirk"; }
+  double first_step(double t0, double h0);
 
   Options opt_;
   sundials::CallbackState cb_;  // user data of the C callbacks
@@ -38,6 +43,7 @@ class ArkodeIntegrator final : public Integrator {
   SUNMatrix A_ = nullptr;
   SUNLinearSolver ls_ = nullptr;
   std::unique_ptr<KluPreconditioner> prec_;  // gmres with preconditioner = model
+  std::unique_ptr<StabilityCap> cap_;        // data of ARKODE's stability function (capped())
   double t_ = 0.0;
   double wall_ = 0.0;
 };

@@ -45,8 +45,18 @@ void Options::bind(B& b) {
                "multistage: stages >= this reuse the frozen part (paper: dissipation only in "
                "stages 1-2); 0 evaluates everything in every stage",
                Range::at_least(0))
-      .real("cfl", &Options::cfl, "multistage with dt = 0: step = cfl * model stable-step hint",
+      .real("cfl", &Options::cfl,
+            "the step as a multiple of the model's stable-step hint: multistage with dt = 0 "
+            "steps at cfl * hint; adaptive erk and imex cap every step at cfl * the hint of "
+            "the explicit part, evaluated on each accepted state (ARKODE's stability "
+            "function; imex: e.g. the coupled model's fluid CFL); 0: no cap",
             Range::non_negative())
+      .real("step_hold", &Options::step_hold,
+            "ARKODE adaptive: a new step between 1 and step_hold times the last one keeps the "
+            "last one (ARKODE's fixed-step bounds, default 1.5: fewer Newton matrix updates); "
+            "1 lets every step take the controller's size, which a cfl cap needs when it is "
+            "less than step_hold times the step in hand",
+            Range::at_least(1.0))
       .integer("dense_output_degree", &Options::dense_output_degree,
                "ARKODE: degree of the Hermite interpolant that gives output times between steps "
                "(0: ARKODE's default, 5; degree 3 needs no extra right-hand-side evaluations)",

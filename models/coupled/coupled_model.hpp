@@ -91,6 +91,8 @@ class CoupledModel : public Model {
   bool has_freezable_part() const override { return fluid_->has_freezable_part(); }
   void rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) override;
   double stable_step(double t, std::span<const double> y) const override;
+  // IMEX: the fluid's CFL hint (the structure is implicit).
+  double explicit_stable_step(double t, std::span<const double> y) const override { return fluid_stable_step(t, y); }
   bool has_split() const override;
   void rhs_explicit(double t, std::span<const double> y, std::span<double> ydot) override;
   void rhs_implicit(double t, std::span<const double> y, std::span<double> ydot) override;

@@ -17,7 +17,7 @@
 // which with rotary inertia is of order sqrt(kappa G h / (rho h^3/12)) / h ~ 1/h^2 for thin
 // plates; the hint is dt_s = 1/omega_max (omega dt = 1, about a third of RK4's imaginary-axis
 // limit 2.83, the same "CFL 1" convention as the fluid's V_i / sum lambda) and
-// stable_step = min(fluid, structure).
+// stable_step = min(fluid, structure); explicit_stable_step, the hint of f_E, is the fluid's.
 #include <cmath>
 
 #include "coupled/coupled_model.hpp"

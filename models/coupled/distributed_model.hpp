@@ -76,6 +76,8 @@ class DistributedCoupledModel final : public Model {
   bool has_freezable_part() const override { return fluid_->has_freezable_part(); }
   void rhs_staged(double t, std::span<const double> y, std::span<double> ydot, FreezeMode mode) override;
   double stable_step(double t, std::span<const double> y) const override;
+  // IMEX: the fluid's CFL hint (the structure is implicit).
+  double explicit_stable_step(double t, std::span<const double> y) const override { return fluid_stable_step(t, y); }
   // The serial IMEX split (coupled_split.cpp): f_I, the structure's own dynamics, on rank 0
   // (zero elsewhere); f_E the rest. The Jacobian of f_I is this rank's diagonal block (local
   // indices; integrators/newton_linear_solver.hpp): the serial structure rows on rank 0, a zero

@@ -1,7 +1,9 @@
 #include "verification_models.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -243,6 +245,13 @@ class Heat1d final : public Model {
 
   double stable_step(double, std::span<const double>) const override {
     return h_ * h_ / (2.0 * kappa_);
+  }
+  // The explicit part alone, the reaction -c u^2 (Jacobian -2 c u): forward Euler's limit
+  // 2 / (2 c max|u|), the convention of stable_step (h^2 / (2 kappa) = 2 / lambda_max).
+  double explicit_stable_step(double, std::span<const double> y) const override {
+    double umax = 0.0;
+    for (const double v : u_.view(y)) umax = std::max(umax, std::abs(v));
+    return c_ * umax > 0 ? 1.0 / (c_ * umax) : std::numeric_limits<double>::infinity();
   }
 
   double l2_error(double t, std::span<const double> y) const {

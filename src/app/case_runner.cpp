@@ -48,6 +48,7 @@ JsonObject stats_json(const IntegratorStats& s) {
       .set("newton_iters", s.newton_iters)
       .set("linear_iters", s.linear_iters)
       .set("jac_evals", s.jac_evals)
+      .set("stability_limited_steps", s.stability_limited_steps)
       .set("integrator_wall_s", s.wall_s);
   return j;
 }

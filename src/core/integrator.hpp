@@ -19,6 +19,7 @@ struct IntegratorStats {
   long newton_iters = 0;
   long linear_iters = 0;
   long jac_evals = 0;
+  long stability_limited_steps = 0;  // ARKODE with cfl > 0: steps sized by the stable-step cap
   double wall_s = 0.0;
 
   IntegratorStats& operator+=(const IntegratorStats& o);

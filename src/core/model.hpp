@@ -161,6 +161,10 @@ class Model {
   virtual double stable_step(double /*t*/, std::span<const double> /*y*/) const {
     return std::numeric_limits<double>::infinity();
   }
+  // The same hint for rhs_explicit alone (IMEX: what the explicit table must resolve, e.g. the
+  // coupled model's fluid CFL without the implicit structure's frequency). The default, the
+  // whole rhs's hint, is never less restrictive.
+  virtual double explicit_stable_step(double t, std::span<const double> y) const { return stable_step(t, y); }
   // Name and unit of the time column of history.csv ("t [s]"; nondimensional models: "tau [-]").
   virtual std::string time_label() const { return "t [s]"; }
   // Column names for history.csv, each with its unit in brackets: "E_tot [J]".

@@ -13,6 +13,7 @@ IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& o) {
   newton_iters += o.newton_iters;
   linear_iters += o.linear_iters;
   jac_evals += o.jac_evals;
+  stability_limited_steps += o.stability_limited_steps;
   wall_s += o.wall_s;
   return *this;
 }

@@ -222,7 +222,10 @@ void check_restart(const Checkpoint& c, const Config& cfg, const TransientOption
 
 namespace {
 
-constexpr char kMagic[8] = {'D', 'E', 'L', 'A', 'C', 'K', 'P', '3'};
+// Version 4: the integrator statistics field by field, with stability_limited_steps; version 3
+// (the statistics as the struct's bytes, without it) is still read.
+constexpr char kMagic[8] = {'D', 'E', 'L', 'A', 'C', 'K', 'P', '4'};
+constexpr char kMagicV3[8] = {'D', 'E', 'L', 'A', 'C', 'K', 'P', '3'};
 constexpr char kMagicV2[8] = {'D', 'E', 'L', 'A', 'C', 'K', 'P', '2'};
 constexpr char kMagicV1[8] = {'D', 'E', 'L', 'A', 'C', 'K', 'P', '1'};
 
@@ -290,7 +293,11 @@ void Checkpoint::save(const std::filesystem::path& path) const {
   put<std::uint64_t>(buf, history.rows.size());
   for (const auto& r : history.rows)
     buf.append(reinterpret_cast<const char*>(r.data()), r.size() * sizeof(double));
-  put(buf, stats);
+  for (const long v : {stats.steps, stats.attempts, stats.failed_steps, stats.rhs_evals, stats.rhs_evals_implicit,
+                       stats.newton_iters, stats.linear_iters, stats.jac_evals})
+    put<std::int64_t>(buf, v);
+  put(buf, stats.wall_s);
+  put<std::int64_t>(buf, stats.stability_limited_steps);
   put_string(buf, physics);
   put_string(buf, layout);
   write_file_atomic(path, buf);
@@ -314,7 +321,8 @@ Checkpoint Checkpoint::parse(const std::string& bytes, const std::string& p,
                             std::memcmp(bytes.data(), kMagicV2, 8) == 0))
     throw InputError(p, "--restart",
                      "checkpoint of an older dela (no state layout); rerun the case");
-  if (bytes.size() < 8 || std::memcmp(bytes.data(), kMagic, 8) != 0)
+  const bool v3 = bytes.size() >= 8 && std::memcmp(bytes.data(), kMagicV3, 8) == 0;
+  if (!v3 && (bytes.size() < 8 || std::memcmp(bytes.data(), kMagic, 8) != 0))
     throw InputError(p, "--restart", "not a dela checkpoint file");
   Reader in(bytes, p);
   (void)in.get<std::uint64_t>("magic");
@@ -338,7 +346,12 @@ Checkpoint Checkpoint::parse(const std::string& bytes, const std::string& p,
     in.doubles(row, ncol, "history row");
     c.history.rows.push_back(std::move(row));
   }
-  c.stats = in.get<IntegratorStats>("statistics");
+  IntegratorStats& s = c.stats;
+  for (long* v : {&s.steps, &s.attempts, &s.failed_steps, &s.rhs_evals, &s.rhs_evals_implicit, &s.newton_iters,
+                  &s.linear_iters, &s.jac_evals})
+    *v = long(in.get<std::int64_t>("statistics"));
+  s.wall_s = in.get<double>("statistics");
+  if (!v3) s.stability_limited_steps = long(in.get<std::int64_t>("statistics"));
   c.physics = in.string("physics");
   c.layout = in.string("layout");
   if (in.left() != 0) in.corrupt("trailing bytes");
@@ -468,6 +481,9 @@ class Monitored final : public Model {
   }
   double stable_step(double t, std::span<const double> y) const override {
     return m_.stable_step(t, y);
+  }
+  double explicit_stable_step(double t, std::span<const double> y) const override {
+    return m_.explicit_stable_step(t, y);
   }
   std::string time_label() const override { return m_.time_label(); }
   std::vector<std::string> diagnostic_names() const override { return m_.diagnostic_names(); }

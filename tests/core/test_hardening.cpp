@@ -110,6 +110,38 @@ TEST(Restart, TimeChecksAndCraftedHeadersAreInputErrors) {
     EXPECT_THROW((void)dela::Checkpoint::parse(good.substr(0, n), "ck", 2), dela::InputError) << n;
 }
 
+// A version-3 checkpoint (the statistics without stability_limited_steps) is still read, with
+// the same state and statistics; the version-4 one round-trips its new counter.
+TEST(Restart, ReadsVersion3Checkpoints) {
+  const fs::path a = fresh("a");
+  const auto r = run_dela({"run", kOde, "--output", a.string(), "--no-plots", "--quiet", "--run.checkpoint_dt=1.5"},
+                          tmp() / "run_a");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string v4 = dela::read_file(a / "checkpoint.bin");
+  dela::Checkpoint c = dela::Checkpoint::parse(v4, "ck", 2);
+  ASSERT_GT(c.stats.steps, 0);
+  c.stats.stability_limited_steps = 17;
+  c.save(tmp() / "v4.bin");
+  EXPECT_EQ(dela::Checkpoint::parse(dela::read_file(tmp() / "v4.bin"), "ck", 2).stats.stability_limited_steps, 17);
+  // Version 3: magic ...P3 and no counter after wall_s (the 8 bytes before physics and layout).
+  std::string v3 = v4;
+  v3[7] = '3';
+  const std::size_t tail = 8 + c.physics.size() + 8 + c.layout.size();
+  v3.erase(v3.size() - tail - 8, 8);
+  const dela::Checkpoint old = dela::Checkpoint::parse(v3, "ck", 2);
+  EXPECT_EQ(old.y, c.y);
+  EXPECT_EQ(old.t, c.t);
+  EXPECT_EQ(old.stats.steps, c.stats.steps);
+  EXPECT_EQ(old.stats.rhs_evals, c.stats.rhs_evals);
+  EXPECT_EQ(old.stats.wall_s, c.stats.wall_s);
+  EXPECT_EQ(old.stats.stability_limited_steps, 0);
+  EXPECT_EQ(old.physics, c.physics);
+  // The version-3 bytes under the version-4 magic are one counter short: refused.
+  std::string wrong = v3;
+  wrong[7] = '4';
+  EXPECT_THROW((void)dela::Checkpoint::parse(wrong, "ck", 2), dela::InputError);
+}
+
 // Item 8: checkpoints do not change the step sequence of a fixed-step run, and keep an
 // adaptive one within its tolerance.
 TEST(Checkpoints, DoNotChangeTheAnswer) {
