@@ -33,7 +33,11 @@ ARKodeButcherTable to_arkode(const butcher::Table& t) {
 // ARKODE's explicit stability function: the model's stable-step hint of the explicitly
 // integrated part, scaled so that ARKODE's cap (its CFL fraction times this value) is
 // opt.cfl times the hint. SUNDIALS 6.4 refuses a fraction >= 1, so the fraction stays at
-// kCflFraction and the scale goes into the value. A state whose hint cannot be computed (a
+// kCflFraction and the scale goes into the value. The hint is taken on the first call and then
+// on every cfl_every-th (ARKODE calls once per step): a model's hint can cost a good part of a
+// right-hand side (the coupled wing's: the spring sweeps and the moving geometry, 15 % of an
+// IMEX step when taken every step) and changes little from one step to the next (1.3 % over
+// the wing's four flutter cycles). A state whose hint cannot be computed (a
 // non-physical one) sets no cap: the next right-hand side reports it; any other error stops
 // the solver and is re-thrown after it (CallbackGuard).
 constexpr double kCflFraction = 0.5;
@@ -45,18 +49,26 @@ struct StabilityCap {
   sundials::CallbackGuard* guard = nullptr;
   bool explicit_part = false;  // imex: rhs_explicit's hint; erk: the whole rhs's
   double cfl = 0.0;
+  long every = 1;     // integrator.cfl_every: the hint is taken on every every-th call
+  long calls = 0;
+  double last = -1.0;  // the value returned at the last evaluation
 };
 
 namespace {
 
 int stability_fn(N_Vector y, double t, double* hstab, void* data) {
-  const auto* cap = static_cast<const StabilityCap*>(data);
+  auto* cap = static_cast<StabilityCap*>(data);
+  if (cap->calls++ % cap->every != 0) {
+    *hstab = cap->last;
+    return 0;
+  }
   *hstab = -1.0;  // ARKODE: no cap on this step
   const int r = (*cap->guard)([&] {
     const auto ys = sundials::view(y);
     const double h = cap->explicit_part ? cap->model->explicit_stable_step(t, ys) : cap->model->stable_step(t, ys);
     if (std::isfinite(h) && h > 0) *hstab = cap->cfl / kCflFraction * h;
   });
+  cap->last = *hstab;
   return r > 0 ? 0 : r;
 }
 
@@ -108,7 +120,7 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
     }
     check(ERKStepSetFixedStepBounds(mem_, 1.0, opt_.step_hold), "ERKStepSetFixedStepBounds");
     if (capped()) {
-      cap_ = std::make_unique<StabilityCap>(StabilityCap{&m, &cb_.guard, false, opt_.cfl});
+      cap_ = std::make_unique<StabilityCap>(StabilityCap{&m, &cb_.guard, false, opt_.cfl, opt_.cfl_every});
       check(ERKStepSetStabilityFn(mem_, stability_fn, cap_.get()), "ERKStepSetStabilityFn");
       check(ERKStepSetCFLFraction(mem_, kCflFraction), "ERKStepSetCFLFraction");
     }
@@ -175,23 +187,24 @@ void ArkodeIntegrator::init(Model& m, double t0, std::span<const double> y0, dou
   }
   check(ARKStepSetFixedStepBounds(mem_, 1.0, opt_.step_hold), "ARKStepSetFixedStepBounds");
   if (capped()) {
-    cap_ = std::make_unique<StabilityCap>(StabilityCap{&m, &cb_.guard, opt_.method == "imex", opt_.cfl});
+    cap_ = std::make_unique<StabilityCap>(StabilityCap{&m, &cb_.guard, opt_.method == "imex", opt_.cfl, opt_.cfl_every});
     check(ARKStepSetStabilityFn(mem_, stability_fn, cap_.get()), "ARKStepSetStabilityFn");
     check(ARKStepSetCFLFraction(mem_, kCflFraction), "ARKStepSetCFLFraction");
   }
   if (const double h = first_step(t0, h0); h > 0) check(ARKStepSetInitStep(mem_, h), "ARKStepSetInitStep");
 }
 
-// integrator.initial_dt, else the caller's h0 (a restart's last step), else 0 (ARKODE
-// estimates it). With the cap, at most the cap at (t0, y0): ARKODE applies its stability
-// function from the second step on.
+// integrator.initial_dt, else the caller's h0 (a restart's last step), else 0: ARKODE's own
+// estimate, which is left alone (from an impulsive start it is far below the cap, and the cap
+// itself as a first step can be too large: the M6 wing's freestream start). A given step is
+// bounded by the cap at (t0, y0); ARKODE applies its stability function from the second step on.
 double ArkodeIntegrator::first_step(double t0, double h0) {
-  double h = opt_.initial_dt > 0 ? opt_.initial_dt : h0;
-  if (!cap_) return h;
+  const double h = opt_.initial_dt > 0 ? opt_.initial_dt : h0;
+  if (!cap_ || h <= 0) return h;
   double h_cap = -1.0;
   if (stability_fn(y_, t0, &h_cap, cap_.get()) != 0) cb_.guard.fail("the stable-step hint", -1, t0);
   h_cap *= kCflFraction;
-  return h_cap <= 0 ? h : h > 0 ? std::min(h, h_cap) : h_cap;
+  return h_cap <= 0 ? h : std::min(h, h_cap);
 }
 
 // Only with an exact Jacobian (the model's, through KLU or dense LU): one Newton step with a

@@ -49,8 +49,16 @@ void Options::bind(B& b) {
             "the step as a multiple of the model's stable-step hint: multistage with dt = 0 "
             "steps at cfl * hint; adaptive erk and imex cap every step at cfl * the hint of "
             "the explicit part, evaluated on each accepted state (ARKODE's stability "
-            "function; imex: e.g. the coupled model's fluid CFL); 0: no cap",
+            "function; imex: e.g. the coupled model's fluid CFL), and a given first step "
+            "(initial_dt, a restart's) at cfl * the hint at t0; ARKODE's own first-step "
+            "estimate is left alone; 0: no cap",
             Range::non_negative())
+      .integer("cfl_every", &Options::cfl_every,
+               "adaptive erk and imex with cfl > 0: the stable-step hint is taken on the first "
+               "accepted state and then every cfl_every steps, the cap held in between (a hint "
+               "can cost half a right-hand side: the coupled model's spring sweeps and moving "
+               "geometry); 1: every step",
+               Range::at_least(1))
       .real("step_hold", &Options::step_hold,
             "ARKODE adaptive: a new step between 1 and step_hold times the last one keeps the "
             "last one (ARKODE's fixed-step bounds, default 1.5: fewer Newton matrix updates); "

@@ -28,6 +28,7 @@ struct Options {
   std::string jacobian = "model";       // model | difference-quotient (dense only)
   long freeze_after_stage = 2;
   double cfl = 0.0;
+  long cfl_every = 10;        // with cfl: calls of ARKODE's stability function per hint
   double step_hold = 1.5;     // ARKODE adaptive: a proposed step in [h, step_hold h] keeps h
   int max_order = 0;          // CVODE: 0 = method default
   int dense_output_degree = 0;  // ARKODE Hermite interpolant at output times (0: its default)

@@ -7,6 +7,8 @@
 #include "core/case_runner.hpp"
 #include "core/errors.hpp"
 #include "core/output.hpp"
+#include "core/state_layout.hpp"
+#include "integrators/arkode_integrator.hpp"
 
 namespace dela {
 namespace {
@@ -124,7 +126,7 @@ TEST(Failure, FatalModelErrorIsRethrownWithItsMessage) {
 }
 
 // integrator.cfl on adaptive ARKODE: every step at most cfl x the model's stable-step hint
-// (ARKODE's stability function). heat1d (n = 49, kappa = 1): hint h^2 / (2 kappa) = 2e-4 for
+// (ARKODE's stability function; a given first step bounded by the hint at t0). heat1d (n = 49, kappa = 1): hint h^2 / (2 kappa) = 2e-4 for
 // the whole rhs, which Dormand-Prince would exceed 1.6x (its real-axis limit 3.3 / lambda_max);
 // IMEX takes the explicit part's hint (the reaction's, about 2 here), which never binds.
 TEST(StabilityCap, ErkStepsNeverExceedCflTimesTheHint) {
@@ -150,7 +152,8 @@ atol = 1e-9
     ASSERT_FALSE(free.failed) << free.failure;
     EXPECT_EQ(free.stats.stability_limited_steps, 0);
     EXPECT_LT(double(free.stats.steps), t_end / hint);  // the cap below binds
-    const CaseResult capped = run_case_text(heat, "t", {b, "integrator.cfl=0.5"}, o);
+    // A first step given (10x the cap) is capped too; ARKODE's own estimate would not be.
+    const CaseResult capped = run_case_text(heat, "t", {b, "integrator.cfl=0.5", "integrator.initial_dt=1e-3"}, o);
     ASSERT_FALSE(capped.failed) << capped.failure;
     EXPECT_GE(double(capped.stats.steps), t_end / (0.5 * hint) * (1 - 1e-12));
     EXPECT_GT(capped.stats.stability_limited_steps, capped.stats.steps / 2);
@@ -188,6 +191,46 @@ initial_dt = 7.3e-5
   const double cap = 0.5 * 1.0 / (50.0 * 50.0) / 2.0;
   EXPECT_GE(double(held.stats.steps), 0.05 / 7.3e-5 * (1 - 1e-12));  // held at the first step
   EXPECT_LE(double(free.stats.steps), 0.05 / cap + 5);                 // at the cap
+}
+
+// y' = -100 y with a counting stable-step hint 1e-3 (of the whole rhs): integrator.cfl_every = k
+// takes the hint at t0 (the given first step's bound) and then after every k-th accepted step.
+class CountedHint final : public Model {
+ public:
+  CountedHint() { layout_.add("y", 1); }
+  const StateLayout& layout() const override { return layout_; }
+  void initial_state(std::span<double> y0) const override { y0[0] = 1.0; }
+  void rhs(double, std::span<const double> y, std::span<double> f) override { f[0] = -100.0 * y[0]; }
+  double stable_step(double, std::span<const double>) const override { return ++calls, 1e-3; }
+  mutable long calls = 0;
+
+ private:
+  StateLayout layout_;
+};
+
+TEST(StabilityCap, HintIsTakenEveryCflEverySteps) {
+  for (const long every : {1L, 10L}) {
+    integ::Options opt;
+    opt.method = "erk";
+    opt.table = "ARKODE_DORMAND_PRINCE_7_4_5";
+    opt.explicit_table = butcher::load_arkode(opt.table);
+    opt.rtol = 1e-3;
+    opt.atol = 1e-8;
+    opt.cfl = 1.0;
+    opt.cfl_every = every;
+    opt.initial_dt = 1e-3;
+    CountedHint m;
+    integ::ArkodeIntegrator I(opt);
+    std::vector<double> y{1.0};
+    I.init(m, 0.0, y, 0.0);
+    I.set_stop_time(0.2);
+    I.advance(0.2, y);
+    const IntegratorStats s = I.stats();
+    EXPECT_GE(s.steps, 200);  // the cap 1e-3 binds: the error alone would allow 10x
+    // The bound of the first step, then ARKODE's call after each accepted step: calls 0..steps,
+    // of which every every-th evaluates the hint.
+    EXPECT_EQ(m.calls, 1 + s.steps / every) << "every " << every << ", steps " << s.steps;
+  }
 }
 
 TEST(Statistics, CountsAreConsistent) {
