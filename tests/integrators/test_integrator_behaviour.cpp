@@ -129,8 +129,7 @@ TEST(Failure, FatalModelErrorIsRethrownWithItsMessage) {
 // (ARKODE's stability function; a given first step bounded by the hint at t0). heat1d (n = 49, kappa = 1): hint h^2 / (2 kappa) = 2e-4 for
 // the whole rhs, which Dormand-Prince would exceed 1.6x (its real-axis limit 3.3 / lambda_max);
 // IMEX takes the explicit part's hint (the reaction's, about 2 here), which never binds.
-TEST(StabilityCap, ErkStepsNeverExceedCflTimesTheHint) {
-  const char* heat = R"(
+const char* kHeat = R"(
 [case]
 model = heat1d
 [run]
@@ -142,25 +141,27 @@ method = erk
 rtol = 1e-6
 atol = 1e-9
 )";
+
+TEST(StabilityCap, ErkStepsNeverExceedCflTimesTheHint) {
   RunOptions o;
   o.progress = false;
   const double hint = 1.0 / (50.0 * 50.0) / 2.0, t_end = 0.05;
   for (const char* backend : {"arkstep", "erkstep"}) {
     SCOPED_TRACE(backend);
     const std::string b = std::string("integrator.backend=") + backend;
-    const CaseResult free = run_case_text(heat, "t", {b}, o);
+    const CaseResult free = run_case_text(kHeat, "t", {b}, o);
     ASSERT_FALSE(free.failed) << free.failure;
     EXPECT_EQ(free.stats.stability_limited_steps, 0);
     EXPECT_LT(double(free.stats.steps), t_end / hint);  // the cap below binds
     // A first step given (10x the cap) is capped too; ARKODE's own estimate would not be.
-    const CaseResult capped = run_case_text(heat, "t", {b, "integrator.cfl=0.5", "integrator.initial_dt=1e-3"}, o);
+    const CaseResult capped = run_case_text(kHeat, "t", {b, "integrator.cfl=0.5", "integrator.initial_dt=1e-3"}, o);
     ASSERT_FALSE(capped.failed) << capped.failure;
     EXPECT_GE(double(capped.stats.steps), t_end / (0.5 * hint) * (1 - 1e-12));
     EXPECT_GT(capped.stats.stability_limited_steps, capped.stats.steps / 2);
     EXPECT_NE(capped.integrator.find("step <= 0.5 x stable-step hint"), std::string::npos) << capped.integrator;
   }
   // IMEX: the explicit part's hint; the whole rhs's would force 500 steps.
-  const CaseResult imex = run_case_text(heat, "t", {"integrator.method=imex", "integrator.cfl=0.5"}, o);
+  const CaseResult imex = run_case_text(kHeat, "t", {"integrator.method=imex", "integrator.cfl=0.5"}, o);
   ASSERT_FALSE(imex.failed) << imex.failure;
   EXPECT_EQ(imex.stats.stability_limited_steps, 0);
   EXPECT_LT(double(imex.stats.steps), 0.1 * t_end / (0.5 * hint));
@@ -169,24 +170,13 @@ atol = 1e-9
 // integrator.step_hold = 1 lets the step follow the controller: a cap 1.37x the step in hand,
 // inside ARKODE's default hold band [1, 1.5], would otherwise keep the smaller step forever.
 TEST(StabilityCap, StepHoldOneLetsTheStepGrowToTheCap) {
-  const char* heat = R"(
-[case]
-model = heat1d
-[run]
-t_end = 0.05
-output_dt = 0.05
-progress_s = 0
-[integrator]
-method = erk
-rtol = 1e-6
-atol = 1e-9
-cfl = 0.5
-initial_dt = 7.3e-5
-)";
   RunOptions o;
   o.progress = false;
-  const CaseResult held = run_case_text(heat, "t", {}, o);
-  const CaseResult free = run_case_text(heat, "t", {"integrator.step_hold=1"}, o);
+  const std::vector<std::string> capped = {"integrator.cfl=0.5", "integrator.initial_dt=7.3e-5"};
+  const CaseResult held = run_case_text(kHeat, "t", capped, o);
+  std::vector<std::string> hold_one = capped;
+  hold_one.push_back("integrator.step_hold=1");
+  const CaseResult free = run_case_text(kHeat, "t", hold_one, o);
   ASSERT_FALSE(held.failed || free.failed);
   const double cap = 0.5 * 1.0 / (50.0 * 50.0) / 2.0;
   EXPECT_GE(double(held.stats.steps), 0.05 / 7.3e-5 * (1 - 1e-12));  // held at the first step
