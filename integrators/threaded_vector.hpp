@@ -12,7 +12,7 @@
 //   reductions (sum_i (x_i w_i)^2, x.y, sum |x_i|): partial sums over fixed blocks of
 //     kBlock entries, each summed in index order, then the partials in block order. The result
 //     depends on kBlock, never on the thread count (it differs from the serial vector's single
-//     sum by round-off, test_threaded_vector: 1e-13).
+//     sum by round-off, within the recursive-summation bound test_threaded_vector checks).
 // The operations not replaced in make_threaded stay serial. Clones (N_VClone) keep the
 // operations, so every work vector the integrator makes is threaded too. A state shorter than
 // kParallelMin entries gets the plain serial vector (threads would cost more than they save),

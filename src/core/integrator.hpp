@@ -2,6 +2,7 @@
 // native multistage scheme); the case runner only sees this interface.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <string>
@@ -24,6 +25,15 @@ struct IntegratorStats {
 
   IntegratorStats& operator+=(const IntegratorStats& o);
 };
+
+// Every counter of IntegratorStats, in the checkpoint's order: a version-3 checkpoint holds the
+// first kStatCountersV3, then wall_s; version 4 adds the rest after wall_s. A new counter goes
+// at the end.
+inline constexpr long IntegratorStats::* kStatCounters[] = {
+    &IntegratorStats::steps,        &IntegratorStats::attempts,     &IntegratorStats::failed_steps,
+    &IntegratorStats::rhs_evals,    &IntegratorStats::rhs_evals_implicit, &IntegratorStats::newton_iters,
+    &IntegratorStats::linear_iters, &IntegratorStats::jac_evals,    &IntegratorStats::stability_limited_steps};
+inline constexpr std::size_t kStatCountersV3 = 8;
 
 class Integrator {
  public:

@@ -5,15 +5,7 @@
 namespace dela {
 
 IntegratorStats& IntegratorStats::operator+=(const IntegratorStats& o) {
-  steps += o.steps;
-  attempts += o.attempts;
-  failed_steps += o.failed_steps;
-  rhs_evals += o.rhs_evals;
-  rhs_evals_implicit += o.rhs_evals_implicit;
-  newton_iters += o.newton_iters;
-  linear_iters += o.linear_iters;
-  jac_evals += o.jac_evals;
-  stability_limited_steps += o.stability_limited_steps;
+  for (const auto c : kStatCounters) this->*c += o.*c;
   wall_s += o.wall_s;
   return *this;
 }

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -293,11 +294,10 @@ void Checkpoint::save(const std::filesystem::path& path) const {
   put<std::uint64_t>(buf, history.rows.size());
   for (const auto& r : history.rows)
     buf.append(reinterpret_cast<const char*>(r.data()), r.size() * sizeof(double));
-  for (const long v : {stats.steps, stats.attempts, stats.failed_steps, stats.rhs_evals, stats.rhs_evals_implicit,
-                       stats.newton_iters, stats.linear_iters, stats.jac_evals})
-    put<std::int64_t>(buf, v);
-  put(buf, stats.wall_s);
-  put<std::int64_t>(buf, stats.stability_limited_steps);
+  for (std::size_t k = 0; k < std::size(kStatCounters); ++k) {
+    if (k == kStatCountersV3) put(buf, stats.wall_s);
+    put<std::int64_t>(buf, stats.*kStatCounters[k]);
+  }
   put_string(buf, physics);
   put_string(buf, layout);
   write_file_atomic(path, buf);
@@ -346,12 +346,12 @@ Checkpoint Checkpoint::parse(const std::string& bytes, const std::string& p,
     in.doubles(row, ncol, "history row");
     c.history.rows.push_back(std::move(row));
   }
-  IntegratorStats& s = c.stats;
-  for (long* v : {&s.steps, &s.attempts, &s.failed_steps, &s.rhs_evals, &s.rhs_evals_implicit, &s.newton_iters,
-                  &s.linear_iters, &s.jac_evals})
-    *v = long(in.get<std::int64_t>("statistics"));
-  s.wall_s = in.get<double>("statistics");
-  if (!v3) s.stability_limited_steps = long(in.get<std::int64_t>("statistics"));
+  const std::size_t counters = v3 ? kStatCountersV3 : std::size(kStatCounters);
+  for (std::size_t k = 0; k < counters; ++k) {
+    if (k == kStatCountersV3) c.stats.wall_s = in.get<double>("statistics");
+    c.stats.*kStatCounters[k] = long(in.get<std::int64_t>("statistics"));
+  }
+  if (v3) c.stats.wall_s = in.get<double>("statistics");
   c.physics = in.string("physics");
   c.layout = in.string("layout");
   if (in.left() != 0) in.corrupt("trailing bytes");

@@ -2,6 +2,7 @@
 // handling (non-finite state, non-physical state, fatal model errors), statistics.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "core/case_runner.hpp"
@@ -180,7 +181,8 @@ TEST(StabilityCap, StepHoldOneLetsTheStepGrowToTheCap) {
   ASSERT_FALSE(held.failed || free.failed);
   const double cap = 0.5 * 1.0 / (50.0 * 50.0) / 2.0;
   EXPECT_GE(double(held.stats.steps), 0.05 / 7.3e-5 * (1 - 1e-12));  // held at the first step
-  EXPECT_LE(double(free.stats.steps), 0.05 / cap + 5);                 // at the cap
+  // at the cap from the second step on: the first (7.3e-5), then steps of the cap to t_end
+  EXPECT_LE(double(free.stats.steps), 1 + std::ceil((0.05 - 7.3e-5) / cap * (1 - 1e-12)));
 }
 
 // y' = -100 y with a counting stable-step hint 1e-3 (of the whole rhs): integrator.cfl_every = k
