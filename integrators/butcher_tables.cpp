@@ -159,4 +159,38 @@ Table load_explicit(const std::string& name, const UserTable& user, const Config
   return load_arkode(name);
 }
 
+std::complex<double> stability_function(const Table& t, std::complex<double> z) {
+  std::vector<std::complex<double>> Y(static_cast<std::size_t>(t.stages));
+  std::complex<double> R = 1.0;
+  for (int i = 0; i < t.stages; ++i) {
+    std::complex<double> y = 1.0;
+    for (int j = 0; j < i; ++j) y += z * t.a(i, j) * Y[static_cast<std::size_t>(j)];
+    Y[static_cast<std::size_t>(i)] = y;
+    R += z * t.b[static_cast<std::size_t>(i)] * y;
+  }
+  return R;
+}
+
+double stability_radius(const Table& t, double theta, double r_max) {
+  if (!t.is_explicit()) throw std::invalid_argument("stability_radius: " + t.name + " is not explicit");
+  const std::complex<double> dir = std::polar(1.0, theta);
+  auto unstable = [&](double r) { return std::abs(stability_function(t, r * dir)) > 1.0 + 1e-12; };
+  constexpr int kScan = 20000;
+  const double dr = r_max / kScan;
+  double lo = 0.0, hi = 0.0;
+  for (int k = 1; k <= kScan && hi == 0.0; ++k) {
+    const double r = k * dr;
+    if (unstable(r))
+      hi = r;
+    else
+      lo = r;
+  }
+  if (hi == 0.0) return r_max;
+  for (int k = 0; k < 60; ++k) {
+    const double m = 0.5 * (lo + hi);
+    (unstable(m) ? hi : lo) = m;
+  }
+  return lo;
+}
+
 }  // namespace dela::butcher

@@ -12,6 +12,7 @@
 //   user                    A, b, c (and optionally the embedding d) from [integrator].
 #pragma once
 
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -56,5 +57,16 @@ Table dela_table(const std::string& name);
 Table user_table(const UserTable& user, const Config& cfg);
 // ERK partner of an ARK DIRK table name.
 std::string imex_partner(const std::string& dirk_name);
+
+// Linear stability of an explicit table on y' = lambda y: one step multiplies y by
+//   R(z) = 1 + z b^T (I - z A)^-1 1,   z = h lambda,
+// evaluated stage by stage (Y_i = 1 + z sum_{j<i} a_ij Y_j, R = 1 + z sum_i b_i Y_i).
+std::complex<double> stability_function(const Table& t, std::complex<double> z);
+// The boundary of the stability region along the ray z = r e^{i theta}: the first r > 0 at
+// which |R| > 1 + 1e-12, found by a scan in steps of r_max / 2e4 and 60 bisections; r_max if
+// |R| <= 1 up to r_max. A table only marginally stable on that ray (Dormand-Prince near the
+// imaginary axis, where |R| - 1 ~ r^6) can give a small r. std::invalid_argument if the table
+// is not explicit.
+double stability_radius(const Table& t, double theta, double r_max = 20.0);
 
 }  // namespace dela::butcher

@@ -27,6 +27,8 @@ struct CoupledOptions {
   std::string point;              // plate node set of a second u_z history column
   double steady_zeta = 1.0, steady_cfl = 0.5, steady_tolerance = 1e-6;
   int steady_max_steps = 200000;
+  bool steady_local_steps = false;
+  std::string steady_structure = "relax";  // relax | rigid
 
   template <class B>
   static void bind(B& b) {
@@ -59,7 +61,14 @@ struct CoupledOptions {
         .real("steady_tolerance", &O::steady_tolerance,
               "start = steady: relative fluid and structure residuals to reach", Range::closed(1e-14, 1e-1))
         .integer("steady_max_steps", &O::steady_max_steps, "start = steady: most pseudo-time steps",
-                 Range::closed(1, 100000000));
+                 Range::closed(1, 100000000))
+        .flag("steady_local_steps", &O::steady_local_steps,
+              "start = steady: each fluid node's rate scaled by its CFL-1 step over the smallest (local "
+              "pseudo-time steps, as the Euler steady solver; the fixed points are the same)")
+        .choice("steady_structure", &O::steady_structure, {"relax", "rigid"},
+                "start = steady: the structure relaxed to its static equilibrium with the fluid, or held flat "
+                "while the fluid relaxes (a wing that carries no steady load, e.g. symmetric at alpha = 0; its "
+                "static residual and the probe's static deflection under the loads are reported, not required)");
   }
 };
 

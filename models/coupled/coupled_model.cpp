@@ -5,6 +5,7 @@
 #include <time.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -231,6 +232,10 @@ void CoupledModel::summarize(double t, std::span<const double> y, Summary& s) co
     s["steady_structure_residual"] = last.structure_residual;
     s.declare({"steady_steps"}, SummaryKind::counter);
     s.declare({"steady_pseudo_time", "steady_fluid_residual", "steady_structure_residual"}, SummaryKind::diagnostic);
+    if (!std::isnan(steady_static_probe_uz_)) {
+      s["steady_static_probe_uz"] = steady_static_probe_uz_;
+      s.declare({"steady_static_probe_uz"}, SummaryKind::diagnostic);
+    }
   }
 }
 

@@ -143,9 +143,17 @@ class CoupledModel : public Model {
   // damping 2 zeta omega_1, until the fluid residual and the structure's static residual
   // |F - f(q)| / |F| have both fallen below `tolerance` (relative to the first fluid residual,
   // and to the load). initial_state then starts from it. Throws SolverError if not converged.
+  // local_steps: the rate of each fluid dof's W is multiplied by dt_i / min_j dt_j, the fluid
+  // CFL-1 steps at the pseudo-step's start (local time stepping: the far field's large cells
+  // move at their own CFL instead of the wall's; the preconditioner is diagonal and positive, so
+  // the fixed points do not change). rigid_structure: the structure's rates are zero (it stays
+  // flat, at rest) and only the fluid residual must fall; the structure's static residual and
+  // the probe's u_z of K0^-1 F under the converged loads are reported (a wing with no steady
+  // load: they say how far from it the held plate is).
   struct SteadyOptions {
     double zeta = 1.0, cfl = 0.5, tolerance = 1e-6;
     long max_steps = 200000;
+    bool local_steps = false, rigid_structure = false;
   };
   struct SteadyRecord {
     long step;
@@ -190,6 +198,7 @@ class CoupledModel : public Model {
   CsrMatrix Jp_;
   std::vector<double> y_steady_;  // empty: start from the freestream
   std::vector<SteadyRecord> steady_history_;
+  double steady_static_probe_uz_ = NAN;  // rigid steady start: the probe's u_z of K0^-1 F [m]
   CostSplit* cost_ = nullptr;
 };
 

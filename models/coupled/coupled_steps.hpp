@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <utility>
@@ -60,38 +61,72 @@ void follower_loads(const plate::PlateStructure& s, const SurfaceMap& map, const
 //   step_sizes(t, y) -> {dt_f, dt}   the fluid's CFL-1 step and the pseudo-time step,
 //   fluid_change(k1, y) -> |dU/dt|_2 / |U|_2 of the fluid block,
 //   structure_residual(y) -> r_s   (after f(y, k1), so a model may reuse that evaluation),
-// the record {step, t, r_f / max r_f, r_s} appended to `history`. Returns at the first step
-// where both residuals are below `tolerance` (y then holds that state); throws SolverError
-// after max_steps + 1 steps.
+// the record {step, t, r_f / max r_f, r_s} appended to `history` (r_f itself while max r_f is
+// below kSteadyRoundoff: a fluid steady from the start has nothing to fall from). Returns at
+// the first step where both residuals are below `tolerance` (the fluid's alone with
+// `fluid_only`; y then holds that state); throws SolverError after max_steps + 1 steps, and
+// for a non-physical state (RecoverableStateError: the fixed-step march cannot retry it).
+// 16 eps: the freestream over the flat wall of the coupled box changes by 1.7e-16 of |U| per
+// CFL-1 step.
+inline constexpr double kSteadyRoundoff = 16 * std::numeric_limits<double>::epsilon();
 template <class Record, class Rhs, class StepSizes, class FluidChange, class StructureResidual>
 void pseudo_time_rk4(std::vector<double>& y, long max_steps, double tolerance, std::vector<Record>& history,
                      Rhs&& f, StepSizes&& step_sizes, FluidChange&& fluid_change,
-                     StructureResidual&& structure_residual) {
+                     StructureResidual&& structure_residual, bool fluid_only = false) {
   const std::size_t N = y.size();
   std::vector<double> k1(N), k2(N), k3(N), k4(N), yt(N);
   double rf_max = 0.0, t = 0.0;
-  for (long step = 0; step <= max_steps; ++step) {
-    const auto [dtf, dt] = step_sizes(t, y);
-    f(y, k1);
-    const double rf = dtf * fluid_change(k1, y);
-    rf_max = std::max(rf_max, rf);
-    const double rs = structure_residual(y);
-    history.push_back({step, t, rf_max > 0 ? rf / rf_max : 0.0, rs});
-    if (history.back().fluid_residual < tolerance && rs < tolerance) return;
-    for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k1[i];
-    f(yt, k2);
-    for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k2[i];
-    f(yt, k3);
-    for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + dt * k3[i];
-    f(yt, k4);
-    for (std::size_t i = 0; i < N; ++i) y[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
-    t += dt;
+  long step = 0;
+  try {
+    for (; step <= max_steps; ++step) {
+      const auto [dtf, dt] = step_sizes(t, y);
+      f(y, k1);
+      const double rf = dtf * fluid_change(k1, y);
+      rf_max = std::max(rf_max, rf);
+      const double rs = structure_residual(y);
+      history.push_back({step, t, rf_max < kSteadyRoundoff ? rf : rf / rf_max, rs});
+      if (history.back().fluid_residual < tolerance && (rs < tolerance || fluid_only)) return;
+      for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k1[i];
+      f(yt, k2);
+      for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k2[i];
+      f(yt, k3);
+      for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + dt * k3[i];
+      f(yt, k4);
+      for (std::size_t i = 0; i < N; ++i) y[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      t += dt;
+    }
+  } catch (const RecoverableStateError& e) {
+    // exit 2 at the physical time 0, not an internal error
+    throw SolverError("coupled steady start failed at pseudo-step " + std::to_string(step) + " (pseudo-time " +
+                          std::to_string(t) + " s): " + e.what() + "; try a smaller coupled.steady_cfl",
+                      0.0);
   }
   const auto& last = history.back();
   throw SolverError("coupled steady state not converged after " + std::to_string(max_steps) +
                         " steps: fluid residual " + std::to_string(last.fluid_residual) + ", structure residual " +
                         std::to_string(last.structure_residual) + " (tolerance " + std::to_string(tolerance) + ")",
                     t);
+}
+
+// Local pseudo-time steps of the steady start: ratio[i] = dt[i] / min_j dt_j from the fluid's
+// CFL-1 steps dt (one per dof; `dt_min` the smallest over every rank), and the rate of each
+// dof's W = U / V multiplied by them. With U = V W (mass-weighted unknowns U, nv per dof,
+// dof-major, and nodal volumes V) the rate U' = V' W + V W' is rewritten as
+//   U' <- V' W + ratio (U' - V' W),   W = U / V,
+// so that the volumes and the mesh keep the one pseudo-time (V' is the mesh's GCL rate) and
+// only the residual is scaled: a uniform flow on a moving mesh stays uniform (scaling U' as a
+// whole would not), and at a fixed point (V' = 0) nothing changes.
+inline void local_step_ratios(const std::vector<double>& dt, double dt_min, std::vector<double>& ratio) {
+  ratio.resize(dt.size());
+  for (std::size_t i = 0; i < dt.size(); ++i) ratio[i] = dt[i] / dt_min;
+}
+inline void scale_fluid_rates(const std::vector<double>& ratio, std::size_t nv, std::span<const double> U,
+                              std::span<const double> V, std::span<const double> Vdot, std::span<double> k) {
+  for (std::size_t i = 0; i < ratio.size(); ++i)
+    for (std::size_t c = 0; c < nv; ++c) {
+      const double gcl = Vdot[i] * U[i * nv + c] / V[i];
+      k[i * nv + c] = gcl + ratio[i] * (k[i * nv + c] - gcl);
+    }
 }
 
 // The IMEX split's Jacobian of f_I over a state of N values (coupled_split.cpp): the plate's

@@ -12,6 +12,7 @@
 // along the wall (no load) the start is the steady state and both residuals are ratios of
 // round-off, which two partitions sum differently (tests/parallel/test_mpi_coupled.cpp loads
 // its box for that reason).
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
@@ -45,9 +46,18 @@ void DistributedCoupledModel::relax_to_steady(const CoupledModel::SteadyOptions&
   const double cr = 2.0 * o.zeta * lowest_frequency(*setup_.structure);
   const std::size_t v0 = structure_range_.offset + n_free_;  // rank 0's velocities
   const std::size_t nv = structure_range_.size > 0 ? n_free_ : 0;
+  // the owned dofs' mass-weighted unknowns and volumes
+  const BlockHandle fb = fluid_->layout().handle("fluid"), vb = fluid_->layout().handle("volume");
+  std::vector<double> dt_local, ratio;
   auto f = [&](const std::vector<double>& yy, std::vector<double>& k) {
     rhs(0.0, yy, k);
     for (std::size_t i = 0; i < nv; ++i) k[v0 + i] -= cr * yy[v0 + i];
+    if (o.rigid_structure) std::fill_n(k.begin() + std::ptrdiff_t(structure_range_.offset), 2 * nv, 0.0);
+    if (o.local_steps) {
+      const std::span<const double> cy(yy), ck(k);
+      scale_fluid_rates(ratio, fb.components, cy.subspan(fb.offset, fb.size), cy.subspan(vb.offset, vb.size),
+                        ck.subspan(vb.offset, vb.size), std::span<double>(k).subspan(fb.offset, fb.size));
+    }
   };
   auto norm2 = [&](const std::vector<double>& x) {
     double s = 0;
@@ -60,11 +70,15 @@ void DistributedCoupledModel::relax_to_steady(const CoupledModel::SteadyOptions&
       [&](double t, const std::vector<double>& yy) {
         // The serial march's interrupt check, agreed over the ranks at each pseudo-step.
         if (const int sig = int(comm_.max(double(interrupt_signal())))) throw Interrupted(sig, 0.0);
-        const double dtf = fluid_stable_step(t, yy);
+        mesh_state(yy, true);
+        fluid_->local_time_steps(t, std::span<const double>(yy).subspan(0, fluid_->size()), dt_local);
+        const double dtf = comm_.min(*std::min_element(dt_local.begin(), dt_local.end()));
+        if (o.local_steps) local_step_ratios(dt_local, dtf, ratio);
         return std::pair{dtf, o.cfl * std::min(dtf, dts)};
       },
       [&](const std::vector<double>& k1, const std::vector<double>& yy) { return norm2(k1) / norm2(yy); },
-      [&](const std::vector<double>& yy) { return structure_static_residual(yy); });  // F_ of f(y, k1)
+      [&](const std::vector<double>& yy) { return structure_static_residual(yy); },  // F_ of f(y, k1)
+      o.rigid_structure);
   auto ys = structure_range_.view(std::span<double>(y));
   std::fill(ys.begin() + std::ptrdiff_t(nv), ys.end(), 0.0);  // at rest
   if (work_.size > 0) work_.view(std::span<double>(y))[0] = 0.0;

@@ -13,6 +13,16 @@
 // damps the first structural mode critically; the higher modes are barely excited by a
 // smooth steady load.
 //
+// With `local_steps` the rate of each fluid dof's W = U / V is multiplied by dt_i / min dt (the
+// fluid CFL-1 steps of the state at the pseudo-step's start, kept through its four stages;
+// scale_fluid_rates): the Euler steady solver's local time stepping, a diagonal positive
+// preconditioner with the same fixed points. The volumes and the mesh keep the one pseudo-time,
+// so the GCL still holds (a uniform flow on the moving mesh stays uniform).
+// With `rigid_structure` the structure's rates are zeroed (flat, at rest) and only the fluid
+// residual has to fall: the steady flow around the undeformed wing, the steady aeroelastic
+// state of a wing that carries no steady load (symmetric at alpha = 0). The summary then has
+// the probe's u_z of the linear static response K0^-1 F to the converged loads: how far the
+// held plate is from its equilibrium, in metres.
 // Residuals (both relative, recorded every step):
 //   fluid      r_f = dt_f |dU/dt|_2 / |U|_2  (change per CFL-1 step; U the fluid block) over
 //              its largest recorded value,
@@ -21,11 +31,13 @@
 // SIGINT/SIGTERM (as the Euler steady solver): checked at every pseudo-step; the march stops
 // with Interrupted, and the command exits 128 + signal. The march runs while the model is
 // built, before the output folder exists, so there is nothing to write yet.
+#include <algorithm>
 #include <cmath>
 
 #include "core/errors.hpp"
 #include "core/interrupt.hpp"
 #include "coupled/coupled_model.hpp"
+#include "coupled/coupled_steps.hpp"
 
 namespace dela::coupled {
 
@@ -82,9 +94,18 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
   freestream_state(y, false);  // from rest: the case's initial motion comes after
   const double cr = 2.0 * o.zeta * lowest_structural_frequency();
   const std::size_t v0 = structure_range_.offset + n;
+  const BlockHandle fb = fluid_->layout().handle("fluid"), vb = fluid_->layout().handle("volume");
+  const std::size_t u0 = fluid_range_.offset + fb.offset, V0 = fluid_range_.offset + vb.offset;
+  std::vector<double> dt_local, ratio;
   auto f = [&](const std::vector<double>& yy, std::vector<double>& k) {
     rhs(0.0, yy, k);
     for (std::size_t i = 0; i < n; ++i) k[v0 + i] -= cr * yy[v0 + i];
+    if (o.rigid_structure) std::fill_n(k.begin() + std::ptrdiff_t(structure_range_.offset), 2 * n, 0.0);
+    if (o.local_steps) {
+      const std::span<const double> cy(yy), ck(k);
+      scale_fluid_rates(ratio, fb.components, cy.subspan(u0, fb.size), cy.subspan(V0, vb.size), ck.subspan(V0, vb.size),
+                        std::span<double>(k).subspan(u0, fb.size));
+    }
   };
   double t = 0.0;  // the pseudo-time of the current step (for the stable step and the loads)
   pseudo_time_rk4(
@@ -92,14 +113,25 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
       [&](double tt, const std::vector<double>& yy) {
         throw_if_interrupted(0.0);  // once per pseudo-step; the physical time is still t0
         t = tt;
-        const double dtf = fluid_stable_step(tt, yy);
+        mesh_state(yy, x_, v_);  // the motion the fluid's local steps see (as fluid_stable_step)
+        motion_->set(&x_, &v_);
+        fluid_->local_time_steps(tt, fluid_range_.view(std::span<const double>(yy)), dt_local);
+        const double dtf = *std::min_element(dt_local.begin(), dt_local.end());
+        if (o.local_steps) local_step_ratios(dt_local, dtf, ratio);
         return std::pair{dtf, o.cfl * std::min(dtf, structure_stable_step())};
       },
       [&](const std::vector<double>& k1, const std::vector<double>& yy) {
         return norm2(fluid_range_.view(std::span<const double>(k1))) /
                norm2(fluid_range_.view(std::span<const double>(yy)));
       },
-      [&](const std::vector<double>& yy) { return structure_static_residual(t, yy); });
+      [&](const std::vector<double>& yy) { return structure_static_residual(t, yy); }, o.rigid_structure);
+  if (o.rigid_structure) {
+    Eigen::VectorXd F;
+    wall_loads(t, y, F);
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> K(setup_.structure->linear_stiffness());
+    const Eigen::VectorXd qs = K.solve(F);
+    steady_static_probe_uz_ = probes_.probe_dof >= 0 ? qs(probes_.probe_dof) : 0.0;
+  }
   auto ys = structure_range_.view(std::span<double>(y));
   std::fill(ys.begin() + std::ptrdiff_t(n), ys.end(), 0.0);  // at rest
   work_.view(std::span<double>(y))[0] = 0.0;

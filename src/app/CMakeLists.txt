@@ -24,6 +24,7 @@ add_library(dela_runner STATIC
   tool_convergence.cpp
   tool_neutral_point.cpp
   tool_report.cpp
+  tool_spectrum.cpp
   tool_stable_step.cpp
   tool_validate.cpp
   tool_validate_rows.cpp

@@ -11,6 +11,8 @@
 //                    [--output DIR] [--section.key=value ...]
 //   dela stable-step CASE.cfg --tables A,B,... [--steps N] [--growth G] [--rel-tol R]
 //                    [--dt-start H] [--output DIR] [--section.key=value ...]
+//   dela spectrum CASE.cfg [--restart FILE] [--part whole|explicit] [--krylov M] [--restarts K]
+//                 [--count N] [--tables A,B,...] [--output DIR] [--section.key=value ...]
 //   dela work-precision CASE.cfg --tables A,B,...[@key=value] [--levels N] [--refine R]
 //                       [--history COL,...] [--quantity q,...] [--targets E,...] [--stable-steps N]
 //                       [--reference "k=v;k=v"] [--reuse-reference] [--max-wall S]
@@ -57,6 +59,8 @@ constexpr const char* kUsage =
     "       [--output DIR] [--section.key=value ...]\n"
     "  dela stable-step CASE.cfg --tables A,B,...[@key=value] [--steps N] [--growth G]\n"
     "       [--rel-tol R] [--dt-start H] [--output DIR] [--section.key=value ...]\n"
+    "  dela spectrum CASE.cfg [--restart FILE] [--part whole|explicit] [--krylov M] [--restarts K]\n"
+    "       [--count N] [--tables A,B,...] [--output DIR] [--section.key=value ...]\n"
     "  dela work-precision CASE.cfg --tables A,B,...[@key=value] [--levels N] [--refine R]\n"
     "       [--history COL,...] [--quantity q,...] [--targets E,...] [--stable-steps N]\n"
     "       [--reference \"section.key=v;...\"] [--reuse-reference] [--max-wall SECONDS]\n"
@@ -316,6 +320,46 @@ int cmd_stable_step(int argc, char** argv) {
   return 0;
 }
 
+int cmd_spectrum(int argc, char** argv) {
+  const Args a = parse(argc, argv, 2, {"restart", "part", "krylov", "restarts", "count", "tables", "output"}, {});
+  tools::SpectrumSpec s;
+  s.case_file = need_case(a, "spectrum");
+  if (!std::filesystem::exists(s.case_file))
+    throw InputError(s.case_file.string(), "(file)", "cannot open case file (does it exist?)");
+  if (a.flags.count("restart")) s.restart = a.flags.at("restart");
+  if (a.flags.count("part")) s.part = a.flags.at("part");
+  auto count = [&](const std::string& name, int& out) {
+    if (const auto n = real_flag(a, name, false)) {
+      if (*n != std::floor(*n) || *n > 1e6)
+        throw InputError("command line", "--" + name, "must be a positive integer, not " + a.flags.at(name));
+      out = static_cast<int>(*n);
+    }
+  };
+  count("krylov", s.krylov);
+  count("restarts", s.restarts);
+  count("count", s.count);
+  if (a.flags.count("tables")) s.tables = split_list(a.flags.at("tables"));
+  s.overrides = a.overrides;
+  s.output_dir = a.flags.count("output") ? std::filesystem::path(a.flags.at("output"))
+                                         : std::filesystem::path("dela_out") / (s.case_file.stem().string() + "_spectrum");
+  const auto res = tools::spectrum(s);
+  std::cout << "t = " << res.t << ", hint: " << res.hint_how << ", " << res.rhs_evals << " evaluations\n"
+            << std::left << std::setw(6) << "rank" << std::setw(15) << "re" << std::setw(15) << "im" << std::setw(12)
+            << "|l| x hint" << std::setw(13) << "residual" << "where (share)\n";
+  for (std::size_t k = 0; k < res.eigen.size(); ++k) {
+    const auto& e = res.eigen[k];
+    std::cout << std::left << std::setw(6) << k << std::setw(15) << e.re << std::setw(15) << e.im << std::setw(12)
+              << (res.hint > 0 ? std::hypot(e.re, e.im) * res.hint : std::nan("")) << std::setw(13) << e.residual
+              << e.block << " " << e.entity << " (" << e.share << ")\n";
+  }
+  for (const auto& l : res.limits)
+    std::cout << l.table << ": h_max " << l.h_max << " (cfl " << l.cfl << ", " << l.cfl / l.stages
+              << " per stage), set by rank " << l.limiting << "\n";
+  std::cout << "wrote " << (s.output_dir / "spectrum.csv").string() << ", stability_limits.csv"
+            << (plots_enabled() && !s.tables.empty() ? " and spectrum.png" : "") << "\n";
+  return 0;
+}
+
 int cmd_work_precision(int argc, char** argv) {
   const Args a = parse(argc, argv, 2,
                        {"tables", "levels", "refine", "history", "quantity", "targets", "stable-steps",
@@ -447,6 +491,7 @@ int main(int argc, char** argv) {
     if (cmd == "compare-integrators") return cmd_compare(argc, argv);
     if (cmd == "convergence") return cmd_convergence(argc, argv);
     if (cmd == "stable-step") return cmd_stable_step(argc, argv);
+    if (cmd == "spectrum") return cmd_spectrum(argc, argv);
     if (cmd == "work-precision") return cmd_work_precision(argc, argv);
     if (cmd == "neutral-point") return cmd_neutral_point(argc, argv);
     if (cmd == "validate") return cmd_validate(argc, argv);

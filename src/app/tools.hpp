@@ -182,6 +182,60 @@ std::string growth_violation(const StateLayout& layout, const std::vector<double
                              const std::vector<double>& yN, double growth,
                              const std::vector<double>* y_half = nullptr);
 
+// --- dela spectrum ---------------------------------------------------------------------------
+// The largest eigenvalues of the Jacobian of the right-hand side (`part` = whole) or of its
+// explicit IMEX part (`part` = explicit: what bounds the explicit stages) at one state: the
+// case's initial state at run.t0, or a checkpoint of the case (`restart`, the same physics).
+// Restarted Arnoldi (`krylov` vectors, `restarts` cycles, each from the leading Ritz vector's
+// real + imaginary part) on the operator S^-1 J S, with S = diag(s) the typical size of each
+// state entry (the largest |y| of its block component, 1 for a block at zero), by one-sided
+// differences
+//   J S v ~ (f(y + eps S v / |v|_inf) - f(y)) |v|_inf / eps,   eps = 1e-7
+// (S^-1 J S has J's eigenvalues; the scaling only keeps each entry's perturbation relative).
+// Per Ritz value: the estimate |h_{m+1,m} e_m^T u| / |lambda| of its relative residual, and
+// where its eigenvector (in S units) lives: the block and entity of the largest share of
+// |u|^2 and that share. Per explicit table (ERK names, dela's explicit tables, or an IMEX
+// DIRK name for its ERK partner): along each of the `count` largest Ritz values' rays the
+// stability boundary r(theta) (butcher::stability_radius), the largest step
+//   h_max = min_k r(theta_k) / |lambda_k|
+// and h_max / hint, the largest `integrator.cfl` (hint = the model's explicit_stable_step for
+// part = explicit, stable_step for whole). h_max is the limit of the eigenvalues found: an
+// eigenvalue of smaller modulus outside the `count` could still bound a table whose region is
+// narrow on its ray. The Jacobian is the full evaluation's (FreezeMode::evaluate): a scheme
+// that freezes a part after some stage has another stability function (`stable-step` follows
+// it).
+struct SpectrumSpec {
+  std::filesystem::path case_file;
+  std::filesystem::path restart;  // empty: the initial state
+  std::string part = "whole";     // whole | explicit
+  int krylov = 40, restarts = 3, count = 8;
+  std::vector<std::string> tables;
+  std::vector<std::string> overrides;
+  std::filesystem::path output_dir;  // empty: nothing written
+  bool plots = true;
+};
+struct SpectrumEigen {
+  double re = 0, im = 0, residual = 0;  // residual relative to |lambda|
+  std::string block;
+  std::size_t entity = 0;
+  double share = 0;
+};
+struct SpectrumLimit {
+  std::string table, erk;  // as given, and the explicit table used
+  int stages = 0;
+  double h_max = 0, cfl = 0;  // cfl NaN without a hint
+  int limiting = 0;           // rank of the eigenvalue that sets h_max
+  double theta = 0, radius = 0;
+};
+struct SpectrumResult {
+  double t = 0, hint = 0;  // hint 0: none
+  std::string hint_how;
+  std::vector<SpectrumEigen> eigen;  // by |lambda|, largest first
+  std::vector<SpectrumLimit> limits;
+  long rhs_evals = 0;
+};
+SpectrumResult spectrum(const SpectrumSpec& spec);
+
 // --- dela work-precision --------------------------------------------------------------------
 // A work-precision study from each table's own stable step downward. stable_step() finds h_s
 // for every table (`stable_steps` fixed steps from t0, bisection to `stable_rel_tol`); each table

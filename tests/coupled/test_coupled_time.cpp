@@ -260,5 +260,51 @@ TEST(CoupledTime, SteadyStartIsAFixedPointOfTheCoupledSystem) {
   EXPECT_LT(std::abs(s.at("E_tot") - r.history.column(r.history.find("E_tot")).front()), 1e-6 * s.at("E_tot"));
 }
 
+// Local pseudo-time steps (dt_i / min dt on the rate of each fluid dof's W) precondition the
+// march; the fixed point is the same: the same deflection to the residual tolerance, in no
+// more steps.
+TEST(CoupledTime, SteadyStartWithLocalStepsReachesTheSameState) {
+  const std::string integ = "method = erk\ntable = ARKODE_DORMAND_PRINCE_7_4_5\ndt = 0\nrtol = 1e-10\natol = 1e-14";
+  const std::vector<std::string> base = {"coupled.start=steady", "coupled.lower_pressure=1.01", "plate_fe.initial=rest",
+                                         "coupled.steady_tolerance=1e-8", "run.t_end=1e-5"};
+  auto with = [](std::vector<std::string> o, const std::string& extra) {
+    o.push_back(extra);
+    return o;
+  };
+  const CaseResult global = run(box_case(integ), with(base, "coupled.steady_local_steps=false"));
+  const CaseResult local = run(box_case(integ), with(base, "coupled.steady_local_steps=true"));
+  const auto& g = global.summary;
+  const auto& l = local.summary;
+  std::printf("steady: %g steps global, %g local; probe %.9e / %.9e m\n", g.at("steady_steps"), l.at("steady_steps"),
+              g.at("probe_uz"), l.at("probe_uz"));
+  EXPECT_LT(l.at("steady_fluid_residual"), 1e-8);
+  EXPECT_LT(l.at("steady_structure_residual"), 1e-8);
+  EXPECT_LE(l.at("steady_steps"), g.at("steady_steps"));
+  // both within the structure tolerance of the one fixed point
+  EXPECT_NEAR(l.at("probe_uz"), g.at("probe_uz"), 1e-7 * std::abs(g.at("probe_uz")));
+}
+
+// steady_structure = rigid: the plate stays flat and at rest; only the fluid residual has to
+// fall, and the structure's static residual under the loads is reported (with a 1 % cavity
+// overpressure the flat plate is far from its equilibrium: ~1), with the probe's deflection
+// under them. The flat wall in the freestream is steady from the start: its change per CFL-1
+// step is round-off (below kSteadyRoundoff), reported as such, and the march stops at once.
+// (The M6 plate wing at alpha = 0 is the real use: validation/coupled_onera_m6/README.md.)
+TEST(CoupledTime, SteadyStartRigidHoldsTheStructureFlat) {
+  const CaseResult r = run(box_case("method = erk\ntable = ARKODE_DORMAND_PRINCE_7_4_5\ndt = 0\nrtol = 1e-10\natol = 1e-14"),
+                           {"coupled.start=steady", "coupled.lower_pressure=1.01", "plate_fe.initial=rest",
+                            "coupled.steady_tolerance=1e-8", "coupled.steady_structure=rigid", "run.t_end=1e-5"});
+  const auto& s = r.summary;
+  EXPECT_LT(s.at("steady_fluid_residual"), 1e-14);
+  EXPECT_EQ(s.at("steady_steps"), 0);
+  EXPECT_GT(s.at("steady_structure_residual"), 0.5);
+  // the relaxed start of the same overpressure deflects the probe by 4.94e-4 m (test above);
+  // the linear static response to the flat plate's loads is of that size
+  EXPECT_GT(s.at("steady_static_probe_uz"), 4e-4);
+  EXPECT_LT(s.at("steady_static_probe_uz"), 6e-4);
+  EXPECT_EQ(r.history.column(r.history.find("probe_uz")).front(), 0.0);
+  EXPECT_EQ(r.history.column(r.history.find("T [J]")).front(), 0.0);
+}
+
 }  // namespace
 }  // namespace dela

@@ -2,6 +2,7 @@ dela_add_test(test_order_explicit SOURCES test_order_explicit.cpp LABELS verific
 dela_add_test(test_order_implicit SOURCES test_order_implicit.cpp LABELS verification)
 dela_add_test(test_integrator_behaviour SOURCES test_integrator_behaviour.cpp LABELS unit)
 dela_add_test(test_stable_step SOURCES test_stable_step.cpp LABELS verification)
+dela_add_test(test_spectrum SOURCES test_spectrum.cpp LABELS verification)
 dela_add_test(test_work_precision SOURCES test_work_precision.cpp LABELS verification)
 set(_omp "")
 if(OpenMP_CXX_FOUND)
