@@ -5,15 +5,17 @@
 //              = serial, linearly_implicit = off): the session-12 path but for the reduced KLU;
 //   threaded   the state vector's operations on the threads (integrators/threaded_vector.hpp);
 //   + linear   and the linear plate's one Newton step per stage (linearly_implicit = auto);
-//   + cap      the case's own settings: rtol 1e-4 with the step capped at 12 x the fluid's CFL
-//              hint (integrator.cfl, hint taken every 10 steps).
+//   + cap      the case's own settings: rtol 1e-3 with the step capped at 10 x the fluid's CFL
+//              hint (integrator.cfl, hint taken every 10 steps; below the limit of the root
+//              leading edge's mode, 10.45, dela spectrum).
 // The first three at rtol 1e-5 without the cap (the session-13 rows). Each variant runs
 // input/coupled_m6_plate_wing.cfg at the neutral thickness h/c_r = 0.025 from the freestream to
 // t_end; it prints steps, Newton iterations, the integrator's wall time per step and the ratio
 // to the first variant, and the four-cycle projection at its mean step over the flutter.
 //   build/bin/bench_coupled_imex_step [t_end=0.001] [section.key=value ...]
 // Mean steps over the flutter (validation/coupled_onera_m6/README.md): 3.8e-5 s at rtol 1e-5
-// (t = 0.04-0.06 s, session 13), 4.90e-5 s with the cap (the whole four cycles, session 14).
+// (t = 0.04-0.06 s, session 13), 4.67e-5 s with the case's cap (the whole four cycles, 3515
+// steps, session 15).
 // The start-up's steps are smaller, so the start-up window prices a step, not the run. Run it
 // with the machine otherwise idle.
 #include <cmath>
@@ -45,7 +47,7 @@ int main(int argc, char** argv) {
       {"serial", with(tight, {"integrator.vector=serial", "integrator.linearly_implicit=off"}), 3.8e-5},
       {"threaded", with(tight, {"integrator.vector=threaded", "integrator.linearly_implicit=off"}), 3.8e-5},
       {"threaded + linear", with(tight, {"integrator.vector=threaded", "integrator.linearly_implicit=auto"}), 3.8e-5},
-      {"+ cap (the case)", {"integrator.vector=threaded", "integrator.linearly_implicit=auto"}, 4.90e-5},
+      {"+ cap (the case)", {"integrator.vector=threaded", "integrator.linearly_implicit=auto"}, 4.67e-5},
   };
   const double four_cycles = 4 * 2 * M_PI / 153.0;  // s, at the flutter frequency of the fit
   RunOptions quiet;
@@ -67,7 +69,7 @@ int main(int argc, char** argv) {
                 r.stats.wall_s, per_step, per_step / base, four_cycles / v.mean_step * per_step / 60.0);
   }
   std::printf("ratio: wall time per step relative to the first row (same invocation); 4 cycles: %.4f s of "
-              "flutter at each variant's mean step over the flutter (3.8e-5 s at rtol 1e-5, 4.90e-5 s "
+              "flutter at each variant's mean step over the flutter (3.8e-5 s at rtol 1e-5, 4.67e-5 s "
               "with the cap)\n",
               four_cycles);
   return 0;
