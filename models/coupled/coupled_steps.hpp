@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdint>
+#include <iostream>
 #include <limits>
 #include <span>
 #include <string>
@@ -66,9 +68,12 @@ void follower_loads(const plate::PlateStructure& s, const SurfaceMap& map, const
 // the first step where both residuals are below `tolerance` (the fluid's alone with
 // `fluid_only`; y then holds that state); throws SolverError after max_steps + 1 steps, and
 // for a non-physical state (RecoverableStateError: the fixed-step march cannot retry it).
+// A progress line on stderr every kSteadyProgressS seconds of wall time (the march runs while
+// the model is built, before the run's own progress lines).
 // 16 eps: the freestream over the flat wall of the coupled box changes by 1.7e-16 of |U| per
 // CFL-1 step.
 inline constexpr double kSteadyRoundoff = 16 * std::numeric_limits<double>::epsilon();
+inline constexpr double kSteadyProgressS = 10.0;
 template <class Record, class Rhs, class StepSizes, class FluidChange, class StructureResidual>
 void pseudo_time_rk4(std::vector<double>& y, long max_steps, double tolerance, std::vector<Record>& history,
                      Rhs&& f, StepSizes&& step_sizes, FluidChange&& fluid_change,
@@ -77,6 +82,9 @@ void pseudo_time_rk4(std::vector<double>& y, long max_steps, double tolerance, s
   std::vector<double> k1(N), k2(N), k3(N), k4(N), yt(N);
   double rf_max = 0.0, t = 0.0;
   long step = 0;
+  using Clock = std::chrono::steady_clock;
+  const auto t_start = Clock::now();
+  auto next_report = t_start + std::chrono::duration<double>(kSteadyProgressS);
   try {
     for (; step <= max_steps; ++step) {
       const auto [dtf, dt] = step_sizes(t, y);
@@ -86,6 +94,13 @@ void pseudo_time_rk4(std::vector<double>& y, long max_steps, double tolerance, s
       const double rs = structure_residual(y);
       history.push_back({step, t, rf_max < kSteadyRoundoff ? rf : rf / rf_max, rs});
       if (history.back().fluid_residual < tolerance && (rs < tolerance || fluid_only)) return;
+      if (Clock::now() >= next_report) {
+        next_report += std::chrono::duration<double>(kSteadyProgressS);
+        std::clog << "[dela] steady start: pseudo-step " << step << ", pseudo-time " << t << " s, fluid residual "
+                  << history.back().fluid_residual << ", structure residual " << rs << " (tolerance " << tolerance
+                  << (fluid_only ? ", fluid only" : "") << ", "
+                  << std::chrono::duration<double>(Clock::now() - t_start).count() << " s)" << std::endl;
+      }
       for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k1[i];
       f(yt, k2);
       for (std::size_t i = 0; i < N; ++i) yt[i] = y[i] + 0.5 * dt * k2[i];
