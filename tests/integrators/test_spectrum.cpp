@@ -22,6 +22,7 @@
 #include "core/errors.hpp"
 #include "integrators/butcher_tables.hpp"
 #include "stability_function.hpp"
+#include "test_case_file.hpp"
 #include "tools.hpp"
 
 namespace dela {
@@ -61,13 +62,7 @@ kappa = 1
 reaction = 0
 )";
 
-// One file per test: ctest runs the tests of this file as parallel processes.
-fs::path write_case(const char* text) {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path p = fs::temp_directory_path() / ("dela_spectrum_" + test + ".cfg");
-  std::ofstream(p) << text;
-  return p;
-}
+fs::path write_case(const char* text) { return test::write_test_case("spectrum", text); }
 
 tools::SpectrumSpec spec_of(const fs::path& file, std::vector<std::string> tables = {}) {
   tools::SpectrumSpec s;

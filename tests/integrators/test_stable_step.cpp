@@ -17,6 +17,7 @@
 #include "core/state_layout.hpp"
 #include "integrators/butcher_tables.hpp"
 #include "stability_function.hpp"
+#include "test_case_file.hpp"
 #include "tools.hpp"
 
 namespace dela {
@@ -70,13 +71,7 @@ problem = linear_oscillator
 omega = 1
 )";
 
-// One file per test: ctest runs the tests of this file as parallel processes.
-fs::path write_case() {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path p = fs::temp_directory_path() / ("dela_stable_step_" + test + ".cfg");
-  std::ofstream(p) << kCase;
-  return p;
-}
+fs::path write_case() { return test::write_test_case("stable_step", kCase); }
 
 tools::StableStepResult run_tool(const std::vector<std::string>& tables, double sigma, long N,
                                  const fs::path& out = {}) {

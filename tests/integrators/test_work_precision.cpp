@@ -19,6 +19,7 @@
 
 #include "integrators/butcher_tables.hpp"
 #include "stability_function.hpp"
+#include "test_case_file.hpp"
 #include "tools.hpp"
 
 namespace dela {
@@ -68,12 +69,7 @@ Predicted predict(const butcher::Table& t, int F, double h) {
   return {std::hypot(d1, d2) / std::hypot(e1, e2), num / den};
 }
 
-fs::path write_case() {
-  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const fs::path p = fs::temp_directory_path() / ("dela_work_precision_" + test + ".cfg");
-  std::ofstream(p) << kCase;
-  return p;
-}
+fs::path write_case() { return test::write_test_case("work_precision", kCase); }
 
 tools::WorkPrecisionSpec spec(const std::vector<std::string>& tables, const fs::path& out = {}) {
   tools::WorkPrecisionSpec w;
