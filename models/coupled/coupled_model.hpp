@@ -133,7 +133,9 @@ class CoupledModel : public Model {
   // of the fluid's pressure on the moving wall.
   double fluid_wall_power(double t, std::span<const double> y) const;
   // Stable-step hints [s]: the fluid's CFL-1 step at y and the structure's 1/omega_max.
-  double fluid_stable_step(double t, std::span<const double> y) const;
+  double fluid_stable_step(double t, std::span<const double> y) const;  // min of fluid_local_steps
+  // The fluid's CFL-1 step of every dof at y (the mesh motion of y set first).
+  void fluid_local_steps(double t, std::span<const double> y, std::vector<double>& dt) const;
   double structure_stable_step() const;
   double highest_structural_frequency() const;  // omega_max [rad/s] of the linear structure
   double lowest_structural_frequency() const;   // omega_1 [rad/s]

@@ -18,6 +18,7 @@
 // plates; the hint is dt_s = 1/omega_max (omega dt = 1, about a third of RK4's imaginary-axis
 // limit 2.83, the same "CFL 1" convention as the fluid's V_i / sum lambda) and
 // stable_step = min(fluid, structure); explicit_stable_step, the hint of f_E, is the fluid's.
+#include <algorithm>
 #include <cmath>
 
 #include "coupled/coupled_model.hpp"
@@ -91,10 +92,16 @@ double highest_frequency(const plate::PlateStructure& s) {
 
 double CoupledModel::structure_stable_step() const { return omega_max_ > 0 ? 1.0 / omega_max_ : INFINITY; }
 
-double CoupledModel::fluid_stable_step(double t, std::span<const double> y) const {
+void CoupledModel::fluid_local_steps(double t, std::span<const double> y, std::vector<double>& dt) const {
   mesh_state(y, x_, v_);
   motion_->set(&x_, &v_);
-  return fluid_->stable_step(t, fluid_range_.view(y));
+  fluid_->local_time_steps(t, fluid_range_.view(y), dt);
+}
+
+double CoupledModel::fluid_stable_step(double t, std::span<const double> y) const {
+  std::vector<double> dt;
+  fluid_local_steps(t, y, dt);
+  return *std::min_element(dt.begin(), dt.end());
 }
 
 double CoupledModel::stable_step(double t, std::span<const double> y) const {

@@ -113,9 +113,7 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
       [&](double tt, const std::vector<double>& yy) {
         throw_if_interrupted(0.0);  // once per pseudo-step; the physical time is still t0
         t = tt;
-        mesh_state(yy, x_, v_);  // the motion the fluid's local steps see (as fluid_stable_step)
-        motion_->set(&x_, &v_);
-        fluid_->local_time_steps(tt, fluid_range_.view(std::span<const double>(yy)), dt_local);
+        fluid_local_steps(tt, yy, dt_local);
         const double dtf = *std::min_element(dt_local.begin(), dt_local.end());
         if (o.local_steps) local_step_ratios(dt_local, dtf, ratio);
         return std::pair{dtf, o.cfl * std::min(dtf, structure_stable_step())};

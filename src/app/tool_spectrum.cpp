@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <sstream>
@@ -178,7 +179,7 @@ void locate(const StateLayout& layout, const Eigen::VectorXcd& u, SpectrumEigen&
   e.share = total > 0 ? best / total : kNaN;
 }
 
-void write_outputs(const SpectrumSpec& spec, const SpectrumResult& r) {
+void write_outputs(const SpectrumSpec& spec, const SpectrumResult& r, const std::vector<butcher::Table>& tables) {
   std::ostringstream csv;
   csv << "# dela spectrum " << spec.case_file.string()
       << (spec.restart.empty() ? "" : " at " + spec.restart.string()) << ", t = " << fmt(r.t, 10)
@@ -214,10 +215,11 @@ void write_outputs(const SpectrumSpec& spec, const SpectrumResult& r) {
   p.title = "largest eigenvalues x h_max: " + spec.case_file.filename().string();
   p.xlabel = "Re(h lambda)";
   p.ylabel = "Im(h lambda)";
-  for (const auto& l : r.limits) {
+  for (std::size_t i = 0; i < r.limits.size(); ++i) {
+    const SpectrumLimit& l = r.limits[i];
     PlotSeries eig{"eigenvalues x h_max(" + l.erk + ")", {}, {}, "o"};
     for (const auto& e : r.eigen) eig.x.push_back(e.re * l.h_max), eig.y.push_back(e.im * l.h_max);
-    const butcher::Table t = explicit_table(l.table);
+    const butcher::Table& t = tables[i];
     PlotSeries edge{"stability boundary " + l.erk, {}, {}, "-"};
     for (int k = 0; k <= 180; ++k) {
       const double th = M_PI / 2 + M_PI * k / 180.0;
@@ -311,7 +313,7 @@ SpectrumResult spectrum(const SpectrumSpec& spec) {
     l.cfl = res.hint > 0 ? l.h_max / res.hint : kNaN;
     res.limits.push_back(l);
   }
-  if (!spec.output_dir.empty()) write_outputs(spec, res);
+  if (!spec.output_dir.empty()) write_outputs(spec, res, tables);
   return res;
 }
 

@@ -7,9 +7,8 @@
 //   - heat1d with no reaction: the top eigenvalue of the discrete Laplacian,
 //     -(4 kappa / h^2) sin^2(n pi / (2 (n + 1))), whose stable-step hint h^2 / (2 kappa) puts
 //     |lambda_1| x hint at 2 sin^2(...);
-//   - the coupled Euler panel: the undamped plate's highest frequency is the hint's 1/omega_max
-//     (a power iteration on M^-1 K0 in the model), so |lambda_1| x hint = 1 (to that
-//     iteration's precision) and Re lambda_1 = 0;
+//   - the coupled Euler panel: the largest eigenvalue is i omega_max of the undamped plate (a
+//     dense eigensolve in the test), and the model's hint 1/omega_max is not shorter than that;
 //   - the isentropic vortex: the fluid's CFL-1 hint bounds its spectral radius.
 #include <gtest/gtest.h>
 
@@ -18,8 +17,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include <Eigen/Dense>
+
 #include "core/case_runner.hpp"
+#include "core/config.hpp"
 #include "core/errors.hpp"
+#include "coupled/coupled_config.hpp"
 #include "integrators/butcher_tables.hpp"
 #include "stability_function.hpp"
 #include "test_case_file.hpp"
@@ -136,23 +139,29 @@ TEST(Spectrum, Heat1dTopEigenvalueIsTheDiscreteLaplacians) {
   EXPECT_NEAR(std::abs(r.eigen[0].re) * r.hint, 2.0 * sn * sn, 1e-5);
 }
 
-// The Arnoldi estimate of the whole coupled system's largest eigenvalue against the model's own
-// 1/omega_max (power iteration on the plate's M^-1 K0): two independent computations.
-TEST(Spectrum, CoupledPanelTopFrequencyIsTheStructuresHint) {
-  auto s = spec_of(std::string(DELA_SOURCE_DIR) + "/input/coupled_panel_euler.cfg");
+// The Arnoldi estimate of the whole coupled system's largest eigenvalue against the plate's
+// exact highest frequency (a dense eigensolve of M^-1/2 K0 M^-1/2 here, lumped M), and the
+// model's hint 1/omega_max (a power iteration whose Rayleigh quotient is a lower bound of
+// omega_max^2, so the hint can only be long): independent computations.
+TEST(Spectrum, CoupledPanelTopFrequencyIsThePlatesHighest) {
+  const std::string file = std::string(DELA_SOURCE_DIR) + "/input/coupled_panel_euler.cfg";
+  auto s = spec_of(file);
   s.count = 2;
   const auto r = tools::spectrum(s);
   ASSERT_EQ(r.eigen.size(), 2u);
   ASSERT_GT(r.hint, 0);
-  // The model's omega_max^2 is a Rayleigh quotient, a lower bound of lambda_max(M^-1 K0), so
-  // hint = 1/omega_max >= 1/|lambda_1|; its iteration stops when omega^2 changes by < 1e-6 per
-  // step, which leaves it a few 1e-6 low on this plate (1.5e-6 in omega seen): <= 1e-5 above 1.
-  const double ratio = std::hypot(r.eigen[0].re, r.eigen[0].im) * r.hint;
-  EXPECT_GE(ratio, 1.0 - 1e-9);
-  EXPECT_LE(ratio, 1.0 + 1e-5);
-  EXPECT_LT(r.eigen[0].residual, 1e-10);
+  const auto model = coupled::make_coupled_model(load_case(RawConfig::from_file(file)));
+  const auto& plate = model->structure().structure();
+  const Eigen::VectorXd m = plate.lumped_mass().cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXd A = m.asDiagonal() * Eigen::MatrixXd(plate.linear_stiffness()) * m.asDiagonal();
+  const double omega_max = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().maxCoeff());
+  const double lambda = std::hypot(r.eigen[0].re, r.eigen[0].im);
+  // the one-sided differences of a linear structure: round-off only, eps_mach / 1e-7 ~ 2e-9
+  EXPECT_NEAR(lambda / omega_max, 1.0, 1e-7);
   EXPECT_LT(std::abs(r.eigen[0].re), 1e-6 * std::abs(r.eigen[0].im));
+  EXPECT_LT(r.eigen[0].residual, 1e-10);
   EXPECT_EQ(r.eigen[0].block.rfind("structure.", 0), 0u) << r.eigen[0].block;
+  EXPECT_GE(r.hint * omega_max, 1.0 - 1e-12);
 }
 
 TEST(Spectrum, FluidCflHintBoundsTheSpectralRadius) {
