@@ -69,8 +69,7 @@ std::unique_ptr<CoupledModel> make_coupled_model(const Config& case_config) {
     c.fail("coupled.upper_groups", e.what());
   }
   if (wing.built) std::clog << m->surface_map().describe() << "\n";
-  if (o.start == "steady") m->relax_to_steady({o.steady_zeta, o.steady_cfl, o.steady_tolerance, o.steady_max_steps,
-                                             o.steady_local_steps, o.steady_structure == "rigid"});
+  if (o.start == "steady") m->relax_to_steady(steady_options(o));
   return m;
 }
 

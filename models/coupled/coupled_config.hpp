@@ -28,7 +28,8 @@ struct CoupledOptions {
   double steady_zeta = 1.0, steady_cfl = 0.5, steady_tolerance = 1e-6;
   int steady_max_steps = 200000;
   bool steady_local_steps = false;
-  std::string steady_structure = "relax";  // relax | rigid
+  std::string steady_structure = "relax";  // relax | rigid | static
+  double steady_static_steps = 200.0;
 
   template <class B>
   static void bind(B& b) {
@@ -56,7 +57,9 @@ struct CoupledOptions {
                 "steady aeroelastic state (fluid steady, structure in static equilibrium under its loads)")
         .real("steady_zeta", &O::steady_zeta,
               "start = steady: damping ratio of the first structural mode while relaxing", Range::positive())
-        .real("steady_cfl", &O::steady_cfl, "start = steady: step / min(fluid CFL-1 step, 1/omega_max)",
+        .real("steady_cfl", &O::steady_cfl,
+              "start = steady: step / min(fluid CFL-1 step, 1/omega_max) (the fluid's step alone for "
+              "steady_structure = rigid or static)",
               Range::closed(1e-3, 1.0))
         .real("steady_tolerance", &O::steady_tolerance,
               "start = steady: relative fluid and structure residuals to reach", Range::closed(1e-14, 1e-1))
@@ -65,12 +68,30 @@ struct CoupledOptions {
         .flag("steady_local_steps", &O::steady_local_steps,
               "start = steady: each fluid node's rate scaled by its CFL-1 step over the smallest (local "
               "pseudo-time steps, as the Euler steady solver; the fixed points are the same)")
-        .choice("steady_structure", &O::steady_structure, {"relax", "rigid"},
-                "start = steady: the structure relaxed to its static equilibrium with the fluid, or held flat "
-                "while the fluid relaxes (a wing that carries no steady load, e.g. symmetric at alpha = 0; its "
-                "static residual and the probe's static deflection under the loads are reported, not required)");
+        .choice("steady_structure", &O::steady_structure, {"relax", "rigid", "static"},
+                "start = steady: the structure relaxed to its static equilibrium with the fluid by its own "
+                "dynamics and steady_zeta (relax); held flat while the fluid relaxes (rigid: a wing that carries "
+                "no steady load, e.g. symmetric at alpha = 0; its static residual and the probe's static "
+                "deflection under the loads are reported, not required); or without inertia, overdamped through "
+                "K0^-1 (F - f(q)) (static: no pseudo-time flutter, the fluid's step)")
+        .real("steady_static_steps", &O::steady_static_steps,
+              "start = steady, steady_structure = static: the structure's relaxation time in pseudo-steps",
+              Range::closed(4.0, 1e6));
   }
 };
+
+// The steady start's options of a case (coupled.steady_*), for the serial and the distributed
+// model.
+inline CoupledModel::SteadyOptions steady_options(const CoupledOptions& o) {
+  CoupledModel::SteadyOptions s;
+  s.zeta = o.steady_zeta, s.cfl = o.steady_cfl, s.tolerance = o.steady_tolerance, s.max_steps = o.steady_max_steps;
+  s.local_steps = o.steady_local_steps;
+  s.structure = o.steady_structure == "rigid"    ? SteadyStructure::rigid
+                : o.steady_structure == "static" ? SteadyStructure::quasi_static
+                                                 : SteadyStructure::relax;
+  s.static_steps = o.steady_static_steps;
+  return s;
+}
 
 void declare_coupled_options(Schema& s);
 // Throws InputError naming the key for bad input (a surface map that fails names

@@ -148,14 +148,18 @@ class CoupledModel : public Model {
   // local_steps: the rate of each fluid dof's W is multiplied by dt_i / min_j dt_j, the fluid
   // CFL-1 steps at the pseudo-step's start (local time stepping: the far field's large cells
   // move at their own CFL instead of the wall's; the preconditioner is diagonal and positive, so
-  // the fixed points do not change). rigid_structure: the structure's rates are zero (it stays
+  // the fixed points do not change). structure = rigid: the structure's rates are zero (it stays
   // flat, at rest) and only the fluid residual must fall; the structure's static residual and
   // the probe's u_z of K0^-1 F under the converged loads are reported (a wing with no steady
-  // load: they say how far from it the held plate is).
+  // load: they say how far from it the held plate is). quasi_static: the structure's inertia
+  // is replaced by an overdamped preconditioned relaxation to its static equilibrium
+  // (coupled_steps.hpp, SteadyStructureRates): no flutter in pseudo-time, and the step is the fluid's alone.
   struct SteadyOptions {
     double zeta = 1.0, cfl = 0.5, tolerance = 1e-6;
     long max_steps = 200000;
-    bool local_steps = false, rigid_structure = false;
+    bool local_steps = false;
+    SteadyStructure structure = SteadyStructure::relax;
+    double static_steps = 200.0;  // quasi_static: the relaxation time tau in pseudo-steps
   };
   struct SteadyRecord {
     long step;
@@ -165,6 +169,8 @@ class CoupledModel : public Model {
   const std::vector<SteadyRecord>& steady_history() const { return steady_history_; }
   // |F - f(q)| / |F| of the structure at y (its static residual under the wall loads).
   double structure_static_residual(double t, std::span<const double> y) const;
+  // The same for given loads F at y.
+  double static_residual(std::span<const double> y, const Eigen::VectorXd& F) const;
   // T, U of the structure at y.
   double kinetic_energy(std::span<const double> y) const;
   double strain_energy(std::span<const double> y) const;

@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
+
 #include "core/errors.hpp"
 #include "core/model.hpp"
 #include "core/sparse.hpp"
@@ -122,6 +124,61 @@ void pseudo_time_rk4(std::vector<double>& y, long max_steps, double tolerance, s
                         std::to_string(last.structure_residual) + " (tolerance " + std::to_string(tolerance) + ")",
                     t);
 }
+
+// What the structure does in the steady march (coupled.steady_structure):
+//   relax         its own dynamics with extra mass-proportional damping c_r = 2 zeta omega_1:
+//                 v' -= c_r v;
+//   rigid         held flat and at rest: q' = v' = 0;
+//   quasi_static  its inertia replaced by an overdamped relaxation preconditioned by the linear
+//                 stiffness K0 (factored once), with tau = static_steps pseudo-steps:
+//                   q' = v,   eps v' = K0^-1 (F - f(q)) / tau - v,   eps = tau / 8,
+//                 i.e. eps tau q'' + tau q' = K0^-1 (F - f(q)): every mode the same overdamped
+//                 oscillator in pseudo-time (damping ratio sqrt(tau / eps) / 2 = 1.41, roots
+//                 -1.17 / tau and -6.8 / tau), whatever the structure's frequencies, so the
+//                 march takes the fluid's step (no 1 / omega_max bound) and there is no
+//                 flutter to outgrow. The fixed points are those of the coupled system:
+//                 v = 0, f(q) = F, the fluid steady. q' = v keeps the wall's position and its
+//                 velocity (which the mesh and the fluid see) consistent, as in the other
+//                 modes. Below static divergence (K0^-1 dF/dq < 1) it converges; the
+//                 aerodynamic damping the moving wall feels only slows it.
+enum class SteadyStructure { relax, rigid, quasi_static };
+class SteadyStructureRates {
+ public:
+  // For `s` (the structure's free dofs); quasi_static factors K0.
+  SteadyStructureRates(const plate::PlateStructure& s, SteadyStructure mode, double c_r) : s_(&s), mode_(mode), cr_(c_r) {
+    if (mode == SteadyStructure::quasi_static) K0_.compute(s.linear_stiffness());
+  }
+  // The pseudo-time constant of this step (quasi_static), from its step size.
+  void set_tau(double tau) { tau_ = tau; }
+  // ys = (q, v) of the state, F its loads, k = (q', v') of the coupled rhs at it, changed in
+  // place.
+  void apply(std::span<const double> ys, const Eigen::VectorXd& F, std::span<double> k) const {
+    const std::size_t n = s_->num_free();
+    switch (mode_) {
+      case SteadyStructure::relax:
+        for (std::size_t i = 0; i < n; ++i) k[n + i] -= cr_ * ys[n + i];
+        break;
+      case SteadyStructure::rigid:
+        std::fill_n(k.begin(), 2 * n, 0.0);
+        break;
+      case SteadyStructure::quasi_static: {
+        const Eigen::Map<const Eigen::VectorXd> q(ys.data(), Eigen::Index(n));
+        s_->internal_force(q, f_);
+        const Eigen::VectorXd r = K0_.solve(F - f_);
+        const double eps = tau_ / 8.0;
+        for (std::size_t i = 0; i < n; ++i) k[n + i] = (r(Eigen::Index(i)) / tau_ - ys[n + i]) / eps;
+        break;
+      }
+    }
+  }
+
+ private:
+  const plate::PlateStructure* s_;
+  SteadyStructure mode_;
+  double cr_, tau_ = 1.0;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> K0_;
+  mutable Eigen::VectorXd f_;
+};
 
 // Local pseudo-time steps of the steady start: ratio[i] = dt[i] / min_j dt_j from the fluid's
 // CFL-1 steps dt (one per dof; `dt_min` the smallest over every rank), and the rate of each

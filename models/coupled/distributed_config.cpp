@@ -45,8 +45,7 @@ std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const par
   } catch (const std::invalid_argument& e) {
     c.fail("euler_mesh.file", e.what());
   }
-  if (o.start == "steady") m->relax_to_steady({o.steady_zeta, o.steady_cfl, o.steady_tolerance, o.steady_max_steps,
-                                             o.steady_local_steps, o.steady_structure == "rigid"});
+  if (o.start == "steady") m->relax_to_steady(steady_options(o));
   return m;
 }
 

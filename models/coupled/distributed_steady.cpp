@@ -1,6 +1,7 @@
 // The steady aeroelastic start (coupled.start = steady) on MPI ranks: the serial pseudo-time
-// march of steady_state.cpp step for step (classical RK4 on the whole system with the structure
-// relaxed by c_r = 2 zeta omega_1, dt = cfl * min(fluid CFL step, 1/omega_max)), with
+// march of steady_state.cpp step for step (classical RK4 on the whole system, the structure's
+// rates as SteadyStructureRates sets them on rank 0, dt = cfl * min(fluid CFL step, 1/omega_max),
+// the fluid's alone for the quasi-static structure), with
 //   - the fluid residual's norms |dU/dt|_2 and |U|_2 summed over the ranks' owned values (the
 //     serial sums in another order: round-off, so the ranks stop where the serial run stops
 //     unless a residual lands within ~1e-16 of the tolerance);
@@ -43,16 +44,19 @@ void DistributedCoupledModel::relax_to_steady(const CoupledModel::SteadyOptions&
   const std::size_t N = layout_.size(), nf = fluid_->size();
   std::vector<double> y(N);
   freestream_state(y, false);  // from rest: the case's initial motion comes after
-  const double cr = 2.0 * o.zeta * lowest_frequency(*setup_.structure);
-  const std::size_t v0 = structure_range_.offset + n_free_;  // rank 0's velocities
-  const std::size_t nv = structure_range_.size > 0 ? n_free_ : 0;
+  const std::size_t nv = structure_range_.size > 0 ? n_free_ : 0;  // rank 0's structure
+  const bool rigid = o.structure == SteadyStructure::rigid, quasi_static = o.structure == SteadyStructure::quasi_static;
+  // K0 factored on rank 0 only, where the structure's rates are
+  SteadyStructureRates structure_rates(*setup_.structure, nv > 0 ? o.structure : SteadyStructure::relax,
+                                       2.0 * o.zeta * lowest_frequency(*setup_.structure));
   // the owned dofs' mass-weighted unknowns and volumes
   const BlockHandle fb = fluid_->layout().handle("fluid"), vb = fluid_->layout().handle("volume");
   std::vector<double> dt_local, ratio;
   auto f = [&](const std::vector<double>& yy, std::vector<double>& k) {
-    rhs(0.0, yy, k);
-    for (std::size_t i = 0; i < nv; ++i) k[v0 + i] -= cr * yy[v0 + i];
-    if (o.rigid_structure) std::fill_n(k.begin() + std::ptrdiff_t(structure_range_.offset), 2 * nv, 0.0);
+    rhs(0.0, yy, k);  // F_ on rank 0: the loads at yy
+    if (nv > 0)
+      structure_rates.apply(structure_range_.view(std::span<const double>(yy)), F_,
+                            structure_range_.view(std::span<double>(k)));
     if (o.local_steps) {
       const std::span<const double> cy(yy), ck(k);
       scale_fluid_rates(ratio, fb.components, cy.subspan(fb.offset, fb.size), cy.subspan(vb.offset, vb.size),
@@ -74,11 +78,13 @@ void DistributedCoupledModel::relax_to_steady(const CoupledModel::SteadyOptions&
         fluid_->local_time_steps(t, std::span<const double>(yy).subspan(0, fluid_->size()), dt_local);
         const double dtf = comm_.min(*std::min_element(dt_local.begin(), dt_local.end()));
         if (o.local_steps) local_step_ratios(dt_local, dtf, ratio);
-        return std::pair{dtf, o.cfl * std::min(dtf, dts)};
+        const double dt = o.cfl * (rigid || quasi_static ? dtf : std::min(dtf, dts));
+        structure_rates.set_tau(o.static_steps * dt);
+        return std::pair{dtf, dt};
       },
       [&](const std::vector<double>& k1, const std::vector<double>& yy) { return norm2(k1) / norm2(yy); },
       [&](const std::vector<double>& yy) { return structure_static_residual(yy); },  // F_ of f(y, k1)
-      o.rigid_structure);
+      rigid);
   auto ys = structure_range_.view(std::span<double>(y));
   std::fill(ys.begin() + std::ptrdiff_t(nv), ys.end(), 0.0);  // at rest
   if (work_.size > 0) work_.view(std::span<double>(y))[0] = 0.0;

@@ -4,7 +4,8 @@
 // Choice: pseudo-time on the WHOLE coupled ODE, with the structure relaxed. The system
 //   y' = f(y) - [0; 0; c_r v; 0; 0],   c_r = 2 zeta omega_1   (extra mass-proportional damping)
 // is marched by classical RK4 at dt = cfl * min(fluid CFL step, 1/omega_max) from the
-// freestream with the structure at rest. The fixed points of this system are exactly those of
+// freestream with the structure at rest (the fluid's step alone for a rigid or quasi-static
+// structure, below). The fixed points of this system are exactly those of
 // the coupled system with v = 0: the fluid steady on the deformed mesh (dU/dt = 0) and the
 // structure in static equilibrium under the wall loads (f(q) = F(q, fluid)), with the mesh at
 // rest. Marching the one system (not alternating fluid solves and static structure solves)
@@ -18,11 +19,21 @@
 // scale_fluid_rates): the Euler steady solver's local time stepping, a diagonal positive
 // preconditioner with the same fixed points. The volumes and the mesh keep the one pseudo-time,
 // so the GCL still holds (a uniform flow on the moving mesh stays uniform).
-// With `rigid_structure` the structure's rates are zeroed (flat, at rest) and only the fluid
-// residual has to fall: the steady flow around the undeformed wing, the steady aeroelastic
+// With `structure = rigid` the structure's rates are zeroed (flat, at rest) and only the fluid
+// residual has to fall (at cfl times the fluid's step: the held plate has no step of its own):
+// the steady flow around the undeformed wing, the steady aeroelastic
 // state of a wing that carries no steady load (symmetric at alpha = 0). The summary then has
 // the probe's u_z of the linear static response K0^-1 F to the converged loads: how far the
 // held plate is from its equilibrium, in metres.
+// With `structure = quasi_static` the structure has no inertia in pseudo-time: it relaxes to its
+// static equilibrium under the current loads through K0^-1 (F - f(q)), overdamped, with the time
+// constant tau = static_steps pseudo-steps (SteadyStructureRates, coupled_steps.hpp), and the step
+// is cfl times the fluid's CFL-1 step alone. For a wing past its flutter boundary, where the
+// relaxed structure's pseudo-time flutter can outgrow the extra damping, and for a structure
+// whose highest frequency would bound the step. tau must be long against the impulsive start's
+// pressure transient, or the wall is driven at a good part of the sound speed: 20 steps
+// failed on the coarse M6 at pseudo-step 2 (negative pressure); 200 (the default) converged
+// (validation/coupled_onera_m6/README.md, session 16).
 // Residuals (both relative, recorded every step):
 //   fluid      r_f = dt_f |dU/dt|_2 / |U|_2  (change per CFL-1 step; U the fluid block) over
 //              its largest recorded value,
@@ -76,8 +87,13 @@ double lowest_frequency(const plate::PlateStructure& s) {
 }
 
 double CoupledModel::structure_static_residual(double t, std::span<const double> y) const {
-  Eigen::VectorXd F, f;
+  Eigen::VectorXd F;
   wall_loads(t, y, F);
+  return static_residual(y, F);
+}
+
+double CoupledModel::static_residual(std::span<const double> y, const Eigen::VectorXd& F) const {
+  Eigen::VectorXd f;
   const auto& s = *setup_.structure;
   const auto ys = structure_range_.view(y);
   const Eigen::Map<const Eigen::VectorXd> q(ys.data(), Eigen::Index(s.num_free()));
@@ -92,15 +108,15 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
   const std::size_t N = layout_.size(), n = setup_.structure->num_free();
   std::vector<double> y(N);
   freestream_state(y, false);  // from rest: the case's initial motion comes after
-  const double cr = 2.0 * o.zeta * lowest_structural_frequency();
-  const std::size_t v0 = structure_range_.offset + n;
+  const bool rigid = o.structure == SteadyStructure::rigid, quasi_static = o.structure == SteadyStructure::quasi_static;
+  SteadyStructureRates structure_rates(*setup_.structure, o.structure, 2.0 * o.zeta * lowest_structural_frequency());
   const BlockHandle fb = fluid_->layout().handle("fluid"), vb = fluid_->layout().handle("volume");
   const std::size_t u0 = fluid_range_.offset + fb.offset, V0 = fluid_range_.offset + vb.offset;
   std::vector<double> dt_local, ratio;
   auto f = [&](const std::vector<double>& yy, std::vector<double>& k) {
-    rhs(0.0, yy, k);
-    for (std::size_t i = 0; i < n; ++i) k[v0 + i] -= cr * yy[v0 + i];
-    if (o.rigid_structure) std::fill_n(k.begin() + std::ptrdiff_t(structure_range_.offset), 2 * n, 0.0);
+    rhs(0.0, yy, k);  // F_: the loads at yy
+    structure_rates.apply(structure_range_.view(std::span<const double>(yy)), F_,
+                          structure_range_.view(std::span<double>(k)));
     if (o.local_steps) {
       const std::span<const double> cy(yy), ck(k);
       scale_fluid_rates(ratio, fb.components, cy.subspan(u0, fb.size), cy.subspan(V0, vb.size), ck.subspan(V0, vb.size),
@@ -116,14 +132,16 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
         fluid_local_steps(tt, yy, dt_local);
         const double dtf = *std::min_element(dt_local.begin(), dt_local.end());
         if (o.local_steps) local_step_ratios(dt_local, dtf, ratio);
-        return std::pair{dtf, o.cfl * std::min(dtf, structure_stable_step())};
+        const double dt = o.cfl * (rigid || quasi_static ? dtf : std::min(dtf, structure_stable_step()));
+        structure_rates.set_tau(o.static_steps * dt);
+        return std::pair{dtf, dt};
       },
       [&](const std::vector<double>& k1, const std::vector<double>& yy) {
         return norm2(fluid_range_.view(std::span<const double>(k1))) /
                norm2(fluid_range_.view(std::span<const double>(yy)));
       },
-      [&](const std::vector<double>& yy) { return structure_static_residual(t, yy); }, o.rigid_structure);
-  if (o.rigid_structure) {
+      [&](const std::vector<double>& yy) { return static_residual(yy, F_); }, rigid);  // F_ of f(y, k1)
+  if (rigid) {
     Eigen::VectorXd F;
     wall_loads(t, y, F);
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> K(setup_.structure->linear_stiffness());

@@ -306,5 +306,54 @@ TEST(CoupledTime, SteadyStartRigidHoldsTheStructureFlat) {
   EXPECT_EQ(r.history.column(r.history.find("T [J]")).front(), 0.0);
 }
 
+// steady_structure = static: the structure without inertia, relaxed through K0^-1 (F - f(q))
+// at the fluid's step. The same fixed point as the relaxed start (the cavity overpressure's
+// deflection), for the linear and the corotational plate; the march and the state do not
+// depend on the structure's mass (its density x 1e-4 moves omega_max up 100x, which would cut
+// the relaxed start's step 100x); the state is a fixed point of the coupled system itself.
+TEST(CoupledTime, SteadyStartStaticReachesTheRelaxedStateAtTheFluidsStep) {
+  const std::string integ = "method = erk\ntable = ARKODE_DORMAND_PRINCE_7_4_5\ndt = 0\nrtol = 1e-10\natol = 1e-14";
+  const std::vector<std::string> base = {"coupled.start=steady", "coupled.lower_pressure=1.01", "plate_fe.initial=rest",
+                                         "coupled.steady_tolerance=1e-8", "coupled.steady_local_steps=true",
+                                         "run.t_end=1e-5", "run.output_dt=1e-6"};
+  auto with = [](std::vector<std::string> o, std::initializer_list<std::string> extra) {
+    o.insert(o.end(), extra);
+    return o;
+  };
+  const CaseResult relax = run(box_case(integ), base);
+  const CaseResult quasi = run(box_case(integ), with(base, {"coupled.steady_structure=static"}));
+  const CaseResult light = run(box_case(integ), with(base, {"coupled.steady_structure=static", "plate_fe.rho=0.27"}));
+  const CaseResult corot = run(box_case(integ), with(base, {"coupled.steady_structure=static",
+                                                            "plate_fe.structure=corotational"}));
+  const auto& r = relax.summary;
+  const auto& q = quasi.summary;
+  const auto& l = light.summary;
+  const auto& c = corot.summary;
+  std::printf("steady: relax %g steps, static %g (plate density / 1e4: %g), corotational %g; probe %.9e / %.9e / "
+              "%.9e / %.9e m\n",
+              r.at("steady_steps"), q.at("steady_steps"), l.at("steady_steps"), c.at("steady_steps"), r.at("probe_uz"),
+              q.at("probe_uz"), l.at("probe_uz"), c.at("probe_uz"));
+  for (const auto* s : {&q, &l, &c}) {
+    EXPECT_LT(s->at("steady_fluid_residual"), 1e-8);
+    EXPECT_LT(s->at("steady_structure_residual"), 1e-8);
+  }
+  // the one fixed point, to the residual tolerance
+  EXPECT_NEAR(q.at("probe_uz"), r.at("probe_uz"), 1e-7 * std::abs(r.at("probe_uz")));
+  // no inertia: the same march whatever the mass (the loads and K0 are the same)
+  // (the steady states; the summaries' probe_uz is at t_end, after the plates of different mass
+  // have answered the residual imbalance left at the tolerance)
+  EXPECT_EQ(l.at("steady_steps"), q.at("steady_steps"));
+  const double q0 = quasi.history.column(quasi.history.find("probe_uz")).front();
+  EXPECT_EQ(light.history.column(light.history.find("probe_uz")).front(), q0);
+  // 5e-4 m is 1 % of the plate's thickness: the corotational plate's static state is the linear
+  // one to a multiple of (w / h)^2 ~ 1e-4 (membrane stiffening; measured 1.3e-4)
+  EXPECT_NEAR(c.at("probe_uz"), q.at("probe_uz"), 1e-3 * std::abs(q.at("probe_uz")));
+  // a fixed point of the coupled system: the plate, started at rest from it, stays
+  for (const auto* res : {&quasi, &corot}) {
+    const auto probe = res->history.column(res->history.find("probe_uz"));
+    for (double w : probe) EXPECT_NEAR(w, probe.front(), 1e-6 * std::abs(probe.front()));
+  }
+}
+
 }  // namespace
 }  // namespace dela
