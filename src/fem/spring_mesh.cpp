@@ -1,6 +1,10 @@
 // SpringMesh: the Shepard guess and the Jacobi sweeps of the edge springs (spring_mesh.hpp).
 #include "fem/spring_mesh.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -271,6 +275,10 @@ void SpringMesh::guess(std::span<const double> v_pres, std::vector<double>& v) c
 
 namespace {
 
+// Two doubles in the lanes of one SSE2 register (GCC vector extension): each lane's arithmetic is
+// the scalar IEEE double arithmetic (the build contracts nothing into FMAs).
+using Lanes2 = double __attribute__((vector_size(16)));
+
 // The two per-evaluation loops, for a compile-time dimension D (the coordinate loops unrolled).
 // Each free node f (node free[f]) reads its CSR neighbours and writes only its own entries.
 struct Adjacency {
@@ -282,10 +290,37 @@ struct Adjacency {
 };
 
 // k_e = 1 / |x_b - x_a| per edge (Batina's stiffness at the current positions).
+// Both lanes' square roots (one sqrtpd with SSE2).
+inline Lanes2 sqrt2(Lanes2 a) {
+#if defined(__SSE2__)
+  return _mm_sqrt_pd(a);
+#else
+  return Lanes2{std::sqrt(a[0]), std::sqrt(a[1])};
+#endif
+}
+
+// Two edges at a time in the lanes (the square root and the division are correctly rounded in
+// either form: the same numbers as one edge at a time); an odd last edge alone.
 template <int D>
 void edge_stiffness_d(long ne, const int* ea, const int* eb, const double* x, double* k, int threads) {
+  const long pairs = ne / 2;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (long e = 0; e < ne; ++e) {
+  for (long p = 0; p < pairs; ++p) {
+    const long e = 2 * p;
+    const double* xa0 = x + std::size_t(ea[e]) * D;
+    const double* xb0 = x + std::size_t(eb[e]) * D;
+    const double* xa1 = x + std::size_t(ea[e + 1]) * D;
+    const double* xb1 = x + std::size_t(eb[e + 1]) * D;
+    Lanes2 len2 = {0, 0};
+    for (int c = 0; c < D; ++c) {
+      const Lanes2 d = Lanes2{xb0[c], xb1[c]} - Lanes2{xa0[c], xa1[c]};
+      len2 += d * d;
+    }
+    const Lanes2 ke = Lanes2{1.0, 1.0} / sqrt2(len2);
+    k[e] = ke[0], k[e + 1] = ke[1];
+  }
+  if (ne % 2) {
+    const long e = ne - 1;
     const double* xa = x + std::size_t(ea[e]) * D;
     const double* xb = x + std::size_t(eb[e]) * D;
     double len2 = 0;
@@ -298,7 +333,8 @@ void edge_stiffness_d(long ne, const int* ea, const int* eb, const double* x, do
 // also the first sweep (vn_i = sum_j w_ij v_j / sum_j w_ij, as sweep_d) while w_i is at hand.
 // One gather of the neighbours' positions per node: d_ij and k_ij are kept in a per-thread
 // buffer (max_degree entries) for the correction, which is fused with the sum and the sweep;
-// every sum runs over the neighbours in CSR order as before, so the numbers are the same.
+// every sum runs over the neighbours in CSR order. M is summed as its upper triangle (in 3-D in
+// SSE2 pairs) and mirrored: the matrix is symmetric, and a thread count cannot change it.
 template <int D>
 void spring_weights_d(const Adjacency& a, int max_degree, const double* x, const double* ke, bool linear_precision,
                       double* w, double* sw, const double* v, double* vn, int threads) {
@@ -312,17 +348,36 @@ void spring_weights_d(const Adjacency& a, int max_degree, const double* x, const
       const double* xi = x + i * D;
       const int b0 = a.ptr[i], b1 = a.ptr[i + 1];
       double M[D * D] = {}, b[3] = {}, lam[3] = {};
+      [[maybe_unused]] Lanes2 m0 = {0, 0}, m1 = {0, 0}, m2 = {0, 0}, b01 = {0, 0};
+      [[maybe_unused]] double b2 = 0;
       for (int q = b0; q < b1; ++q) {
         const double* xj = x + std::size_t(a.nbr[q]) * D;
         double* e = &buf[std::size_t(q - b0) * S];
         for (int k = 0; k < D; ++k) e[k] = xj[k] - xi[k];
         const double kij = ke[a.edge[q]];
         e[D] = kij;
-        for (int r = 0; r < D; ++r) {
-          const double kd = kij * e[r];
-          b[r] += kd;
-          for (int s = 0; s < D; ++s) M[r * D + s] += kd * e[s];
+        if constexpr (D == 3) {
+          // The upper triangle and b in SSE2 pairs, each lane the scalar sum's own operations:
+          // (M00, M01) += kd0 (e0, e1), (M02, M12) += (kd0, kd1) e2, (M11, M22) += (kd1, kd2) (e1, e2)
+          const Lanes2 e01 = {e[0], e[1]}, e12 = {e[1], e[2]};
+          const Lanes2 kd01 = kij * e01, kd12 = kij * e12;
+          m0 += kd01[0] * e01;
+          m1 += kd01 * e[2];
+          m2 += kd12 * e12;
+          b01 += kd01;
+          b2 += kd12[1];
+        } else {
+          for (int r = 0; r < D; ++r) {
+            const double kd = kij * e[r];
+            b[r] += kd;
+            for (int s = 0; s < D; ++s) M[r * D + s] += kd * e[s];
+          }
         }
+      }
+      if constexpr (D == 3) {
+        // M is symmetric: the lower triangle is the upper one
+        M[0] = m0[0], M[1] = M[3] = m0[1], M[2] = M[6] = m1[0], M[5] = M[7] = m1[1], M[4] = m2[0], M[8] = m2[1];
+        b[0] = b01[0], b[1] = b01[1], b[2] = b2;
       }
       const double mb[3] = {-b[0], -b[1], -b[2]};
       // else (collinear neighbours) plain springs

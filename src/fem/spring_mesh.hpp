@@ -45,8 +45,9 @@
 // evaluation the spring weights depend on the positions only, so velocities() computes
 // 1/|x_i - x_j| once per edge (the same number from either end), the weights once per free
 // node (one gather of the neighbours per node, the first sweep fused in), then the remaining
-// sweeps as weighted averages over the same CSR arrays: O(nodes x neighbours), about a quarter
-// of the Euler residual's cost per node. Every loop is over edges or free nodes, each writing
+// sweeps as weighted averages over the same CSR arrays: O(nodes x neighbours), about a fifth
+// of the Euler residual's cost per node (M_i summed as its upper triangle, in 3-D in SSE2 pairs;
+// the edge lengths two edges per packed square root). Every loop is over edges or free nodes, each writing
 // only its own entries, so the result does not depend on the number of OpenMP threads (no
 // reductions across nodes). The
 // work buffers are members: one object is not to be used from two threads at once.
