@@ -131,6 +131,14 @@ if(DELA_MPI)
                        ${CMAKE_BINARY_DIR}/tests/mpi_coupled_steady_np${np} --run.t_end=0.001 --run.output_dt=0.0005
                        --coupled.start=steady --coupled.lower_pressure=1.01 --coupled.steady_tolerance=5e-2
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      # The same with the quasi-static structure (its rates from K0^-1 (F - f(q)) on rank 0).
+      add_test(NAME mpi_coupled_steady_static_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/coupled_panel_euler.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_coupled_steady_static_np${np} --run.t_end=0.001
+                       --run.output_dt=0.0005 --coupled.start=steady --coupled.lower_pressure=1.01
+                       --coupled.steady_tolerance=5e-2 --coupled.steady_structure=static
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       # A periodic fluid mesh in the coupled model (the panel under a span-periodic box: one
       # fluid dof, two mesh nodes; the node-level exchange): against serial, and its restart.
       add_test(NAME mpi_coupled_periodic_np${np}
@@ -163,7 +171,7 @@ if(DELA_MPI)
       set_tests_properties(mpi_steady_interrupt_np${np} mpi_transient_interrupt_np${np} PROPERTIES LABELS "mpi" TIMEOUT 200)
       set_tests_properties(mpi_coupled_run_np${np} mpi_coupled_adaptive_np${np} mpi_coupled_restart_np${np}
                            mpi_coupled_imex_np${np} mpi_coupled_imex_restart_np${np} mpi_coupled_wing_np${np}
-                           mpi_coupled_steady_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
+                           mpi_coupled_steady_np${np} mpi_coupled_steady_static_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
       # Per-rank checkpoints: a restart on N ranks equals the uninterrupted N-rank run (bit for
       # bit, fixed-step multistage scheme), and a checkpoint of another rank count is refused.
       add_test(NAME mpi_restart_np${np}

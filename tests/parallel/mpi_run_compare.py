@@ -68,8 +68,10 @@ if pieces and "flow.vtu" in files:
     import mpi_pvtu
     failures += mpi_pvtu.compare(os.path.join(ser, "flow.vtu"), os.path.join(par, "flow.pvtu"))
 s, p = (json.load(open(os.path.join(d, "summary.json"))) for d in (ser, par))
+# (a coupled case's steady-start residuals are checked below, relative to themselves)
+coupled_residuals = ("steady_fluid_residual", "steady_structure_residual") if os.path.basename(case).startswith("coupled") else ()
 for k, v in s.items():
-    if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("wall_s",):
+    if isinstance(v, (int, float)) and not isinstance(v, bool) and k not in ("wall_s",) + coupled_residuals:
         if k not in p:
             failures.append(f"summary.json {k}: missing with {nranks} ranks")
         elif abs(v - p[k]) > 1e-12 * max(abs(v), 1.0) and not (k == "totals_change_rel" and abs(v - p[k]) < 1e-14):

@@ -328,12 +328,14 @@ TEST(MpiCoupled, PeriodicBoxGivesTheSerialAnswer) {
 // is the start, its loads are 2e-11 N and its fluid residual |dU/dt| 6e-6 against |U| 7e5,
 // round-off that two partitions sum differently: the 0.436 serial against 0.396 on 2 ranks
 // issue 15 recorded for the first pseudo-step were two ratios of round-off.)
-TEST(MpiCoupled, SteadyStartMarchesAsTheSerialOne) {
+void steady_start_marches_as_the_serial_one(SteadyStructure mode) {
   RawConfig raw = RawConfig::from_text(kBox, "box");
   raw.set("coupled.lower_pressure", "1.01", "test");
   raw.set("euler.alpha_deg", "-2", "test");
   Pair p(load_case(raw));
-  const CoupledModel::SteadyOptions o{1.0, 0.5, 1e-14, 20};
+  CoupledModel::SteadyOptions o{1.0, 0.5, 1e-14, 20};
+  o.structure = mode;
+  o.static_steps = 20;  // the plate moves within the 20 steps (the box's gentle load allows it)
   EXPECT_THROW(p.serial->relax_to_steady(o), SolverError);
   EXPECT_THROW(p.dist.relax_to_steady(o), SolverError);
   const auto& a = p.serial->steady_history();
@@ -344,15 +346,32 @@ TEST(MpiCoupled, SteadyStartMarchesAsTheSerialOne) {
     worst = std::max(worst, std::abs(a[i].fluid_residual - b[i].fluid_residual) / std::max(a[i].fluid_residual, 1e-300));
     if (a[i].structure_residual > 0)
       worst = std::max(worst, std::abs(a[i].structure_residual - b[i].structure_residual) / a[i].structure_residual);
-    EXPECT_EQ(a[i].t, b[i].t);  // the stable step is a global min: exact
+    // Both take the fluid's CFL step here (8.8e-6 s against 1/omega_max = 1.5e-5 s), a global
+    // min (exact) of numbers of the mesh positions, which the ranks hold to round-off: the
+    // relaxed plate barely moves in 20 steps and the step stayed bit-equal; the quasi-static
+    // plate moves at once, and the step follows its positions to 1e-16
+    if (mode == SteadyStructure::relax)
+      EXPECT_EQ(a[i].t, b[i].t);
+    else
+      EXPECT_NEAR(a[i].t, b[i].t, 1e-13 * a[i].t);
   }
   if (p.comm.rank() == 0)
-    std::printf("[mpi] %d ranks, steady start, %zu pseudo-steps: worst relative residual difference %.3g "
-                "(fluid residual %.3g -> %.3g, structure %.3g -> %.3g)\n", p.comm.size(), a.size(), worst,
-                a[1].fluid_residual, a.back().fluid_residual, a[1].structure_residual, a.back().structure_residual);
+    std::printf("[mpi] %d ranks, steady start (%s), %zu pseudo-steps: worst relative residual difference %.3g "
+                "(fluid residual %.3g -> %.3g, structure %.3g -> %.3g)\n", p.comm.size(),
+                mode == SteadyStructure::relax ? "relax" : "quasi-static", a.size(), worst, a[1].fluid_residual,
+                a.back().fluid_residual, a[1].structure_residual, a.back().structure_residual);
   EXPECT_LE(worst, 1e-12);
   EXPECT_LT(a.back().fluid_residual, 0.999);  // the march moves
   EXPECT_LT(a.back().structure_residual, 0.999);
+}
+
+// Both for the relaxed structure and for the quasi-static one (its rates from K0^-1 (F - f(q))
+// on rank 0, at the fluid's step).
+TEST(MpiCoupled, SteadyStartMarchesAsTheSerialOne) {
+  for (const SteadyStructure mode : {SteadyStructure::relax, SteadyStructure::quasi_static}) {
+    SCOPED_TRACE(mode == SteadyStructure::relax ? "relax" : "quasi_static");
+    steady_start_marches_as_the_serial_one(mode);
+  }
 }
 
 TEST(MpiCoupled, ANonPhysicalStateOnOneRankIsRecoverableOnEvery) {

@@ -10,7 +10,9 @@
 # (Sessions 10-11 centred the study on h = 4 at rho_inf = 7.2579: README.md, "Convergence at one
 # point", says how to repeat those runs.)
 #   validation/coupled_onera_m6/convergence.sh OUT [RUN ...]
-# RUN: base fluid_h4 fluid_h2.5 plate_4x8 plate_8x16 dt_4e-6 dt_3e-6 (default all);
+# RUN: base fluid_h4 fluid_h2.5 plate_4x8 plate_8x16 dt_4e-6 dt_3e-6 (default all), and m6_30k:
+# input/coupled_m6_plate_wing.cfg itself (h = 1.37, far field 12.4 c_r, IMEX; 2 threads, about
+# 12 min idle; session 16: sigma +16.92 1/s, README.md);
 # finished runs (summary.json present) are not run again. One run at a time, one thread. DELA
 # (default build/bin/dela) is the executable.
 mkdir -p "$1"
@@ -22,8 +24,10 @@ dela=${DELA:-$root/build/bin/dela}
 export OMP_WAIT_POLICY=passive
 base="--coupled_wing.h_over_cr=0.025 --plate_fe.structure=linear --quiet --no-plots"
 for r in $runs; do
+  cfg=$root/input/coupled_m6_coarse.cfg
   case $r in
     base) extra="" ;;
+    m6_30k) cfg=$root/input/coupled_m6_plate_wing.cfg extra="--run.t_end=0.2 --run.output_dt=0.0005 --euler.threads=2" ;;
     fluid_h4) extra="--euler_mesh.h=4 --integrator.dt=8e-6" ;;      # CFL: cells 4/3 of h = 3
     fluid_h2.5) extra="--euler_mesh.h=2.5 --integrator.dt=5e-6" ;;
     plate_4x8) extra="--plate_fe.n_chord=4 --plate_fe.n_span=8" ;;
@@ -33,7 +37,7 @@ for r in $runs; do
     *) echo "unknown run $r" >&2; exit 1 ;;
   esac
   mkdir -p "$out"
-  [ -f "$out/$r/summary.json" ] || "$dela" run "$root/input/coupled_m6_coarse.cfg" \
+  [ -f "$out/$r/summary.json" ] || "$dela" run "$cfg" \
     --output "$out/$r" $base $extra > "$out/$r.log" 2>&1 || echo "$r: exit $? ($out/$r.log)"
 done
 cd "$here/../coupled_panel" && /usr/bin/python3 -c "
