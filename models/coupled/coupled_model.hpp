@@ -167,10 +167,9 @@ class CoupledModel : public Model {
   };
   void relax_to_steady(const SteadyOptions& o);
   const std::vector<SteadyRecord>& steady_history() const { return steady_history_; }
-  // |F - f(q)| / |F| of the structure at y (its static residual under the wall loads).
-  double structure_static_residual(double t, std::span<const double> y) const;
-  // The same for given loads F at y.
-  double static_residual(std::span<const double> y, const Eigen::VectorXd& F) const;
+  // |F - f(q)| / max(|F|, |f(q)|) of the structure at y under the loads F (its static residual;
+  // wall_loads gives the wall loads at y).
+  double structure_static_residual(std::span<const double> y, const Eigen::VectorXd& F) const;
   // T, U of the structure at y.
   double kinetic_energy(std::span<const double> y) const;
   double strain_energy(std::span<const double> y) const;

@@ -6,7 +6,7 @@
 //     serial sums in another order: round-off, so the ranks stop where the serial run stops
 //     unless a residual lands within ~1e-16 of the tolerance);
 //   - the structure's static residual |F - f(q)| / max(|F|, |f(q)|) on rank 0, from the loads F
-//     of the evaluation at y (the serial wall_loads at y: the same pressures and Gauss sums),
+//     of the evaluation at y (as the serial march: the same pressures and Gauss sums),
 //     broadcast; the stable step is a global min (exact).
 // Every rank takes the same decisions from these global values.
 // A case needs a steady problem for the residuals to mean anything: at rest in a uniform flow

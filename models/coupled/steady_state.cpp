@@ -86,13 +86,7 @@ double lowest_frequency(const plate::PlateStructure& s) {
   return std::sqrt(lambda);
 }
 
-double CoupledModel::structure_static_residual(double t, std::span<const double> y) const {
-  Eigen::VectorXd F;
-  wall_loads(t, y, F);
-  return static_residual(y, F);
-}
-
-double CoupledModel::static_residual(std::span<const double> y, const Eigen::VectorXd& F) const {
+double CoupledModel::structure_static_residual(std::span<const double> y, const Eigen::VectorXd& F) const {
   Eigen::VectorXd f;
   const auto& s = *setup_.structure;
   const auto ys = structure_range_.view(y);
@@ -123,12 +117,10 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
                         std::span<double>(k).subspan(u0, fb.size));
     }
   };
-  double t = 0.0;  // the pseudo-time of the current step (for the stable step and the loads)
   pseudo_time_rk4(
       y, o.max_steps, o.tolerance, steady_history_, f,
       [&](double tt, const std::vector<double>& yy) {
         throw_if_interrupted(0.0);  // once per pseudo-step; the physical time is still t0
-        t = tt;
         fluid_local_steps(tt, yy, dt_local);
         const double dtf = *std::min_element(dt_local.begin(), dt_local.end());
         if (o.local_steps) local_step_ratios(dt_local, dtf, ratio);
@@ -140,12 +132,11 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
         return norm2(fluid_range_.view(std::span<const double>(k1))) /
                norm2(fluid_range_.view(std::span<const double>(yy)));
       },
-      [&](const std::vector<double>& yy) { return static_residual(yy, F_); }, rigid);  // F_ of f(y, k1)
+      [&](const std::vector<double>& yy) { return structure_static_residual(yy, F_); }, rigid);  // F_ of f(y, k1)
   if (rigid) {
-    Eigen::VectorXd F;
-    wall_loads(t, y, F);
+    // F_: the loads of the march's last evaluation, f(y, k1) at the y it returned
     const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> K(setup_.structure->linear_stiffness());
-    const Eigen::VectorXd qs = K.solve(F);
+    const Eigen::VectorXd qs = K.solve(F_);
     steady_static_probe_uz_ = probes_.probe_dof >= 0 ? qs(probes_.probe_dof) : 0.0;
   }
   auto ys = structure_range_.view(std::span<double>(y));

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "fem/lanes2.hpp"
+
 namespace dela::fem {
 
 namespace {
@@ -39,11 +41,6 @@ void find_min_measure(CellGeometry& g) {
   g.min_measure = best.value;
   g.min_cell = best.cell;
 }
-
-// Two cells in the lanes of one SSE2 register (GCC vector extension): each lane's arithmetic is
-// the scalar IEEE double arithmetic, operation for operation (the build contracts nothing into
-// FMAs), so a cell's numbers do not depend on whether it went through the scalar or the lanes.
-using Lanes2 = double __attribute__((vector_size(16)));
 
 // |c| grad(phi_a), a = 0..D, of one cell from its node positions P[a]: the cofactors of the
 // Jacobian J = [p_1 - p_0, ..., p_D - p_0] divided by D! (grad(phi_a) = row a-1 of J^-1 =

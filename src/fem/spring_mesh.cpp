@@ -1,10 +1,6 @@
 // SpringMesh: the Shepard guess and the Jacobi sweeps of the edge springs (spring_mesh.hpp).
 #include "fem/spring_mesh.hpp"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -13,6 +9,7 @@
 #include <utility>
 
 #include "core/errors.hpp"
+#include "fem/lanes2.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -275,10 +272,6 @@ void SpringMesh::guess(std::span<const double> v_pres, std::vector<double>& v) c
 
 namespace {
 
-// Two doubles in the lanes of one SSE2 register (GCC vector extension): each lane's arithmetic is
-// the scalar IEEE double arithmetic (the build contracts nothing into FMAs).
-using Lanes2 = double __attribute__((vector_size(16)));
-
 // The two per-evaluation loops, for a compile-time dimension D (the coordinate loops unrolled).
 // Each free node f (node free[f]) reads its CSR neighbours and writes only its own entries.
 struct Adjacency {
@@ -289,43 +282,26 @@ struct Adjacency {
   const int* edge;  // edge of each adjacency entry
 };
 
-// k_e = 1 / |x_b - x_a| per edge (Batina's stiffness at the current positions).
-// Both lanes' square roots (one sqrtpd with SSE2).
-inline Lanes2 sqrt2(Lanes2 a) {
-#if defined(__SSE2__)
-  return _mm_sqrt_pd(a);
-#else
-  return Lanes2{std::sqrt(a[0]), std::sqrt(a[1])};
-#endif
-}
-
-// Two edges at a time in the lanes (the square root and the division are correctly rounded in
-// either form: the same numbers as one edge at a time); an odd last edge alone.
+// k_e = 1 / |x_b - x_a| per edge (Batina's stiffness at the current positions), two edges at a
+// time in the lanes (fem/lanes2.hpp: the same numbers as one at a time); an odd last edge fills
+// both lanes.
 template <int D>
 void edge_stiffness_d(long ne, const int* ea, const int* eb, const double* x, double* k, int threads) {
-  const long pairs = ne / 2;
+  const long pairs = (ne + 1) / 2;
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (long p = 0; p < pairs; ++p) {
-    const long e = 2 * p;
-    const double* xa0 = x + std::size_t(ea[e]) * D;
-    const double* xb0 = x + std::size_t(eb[e]) * D;
-    const double* xa1 = x + std::size_t(ea[e + 1]) * D;
-    const double* xb1 = x + std::size_t(eb[e + 1]) * D;
+    const long e0 = 2 * p, e1 = std::min(e0 + 1, ne - 1);
+    const double* xa0 = x + std::size_t(ea[e0]) * D;
+    const double* xb0 = x + std::size_t(eb[e0]) * D;
+    const double* xa1 = x + std::size_t(ea[e1]) * D;
+    const double* xb1 = x + std::size_t(eb[e1]) * D;
     Lanes2 len2 = {0, 0};
     for (int c = 0; c < D; ++c) {
       const Lanes2 d = Lanes2{xb0[c], xb1[c]} - Lanes2{xa0[c], xa1[c]};
       len2 += d * d;
     }
     const Lanes2 ke = Lanes2{1.0, 1.0} / sqrt2(len2);
-    k[e] = ke[0], k[e + 1] = ke[1];
-  }
-  if (ne % 2) {
-    const long e = ne - 1;
-    const double* xa = x + std::size_t(ea[e]) * D;
-    const double* xb = x + std::size_t(eb[e]) * D;
-    double len2 = 0;
-    for (int c = 0; c < D; ++c) len2 += (xb[c] - xa[c]) * (xb[c] - xa[c]);
-    k[e] = 1.0 / std::sqrt(len2);
+    k[e0] = ke[0], k[e1] = ke[1];
   }
 }
 

@@ -341,7 +341,7 @@ void steady_start_marches_as_the_serial_one(SteadyStructure mode) {
   const auto& a = p.serial->steady_history();
   const auto& b = p.dist.steady_history();
   ASSERT_EQ(a.size(), b.size());
-  double worst = 0;
+  double worst = 0, worst_t = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     worst = std::max(worst, std::abs(a[i].fluid_residual - b[i].fluid_residual) / std::max(a[i].fluid_residual, 1e-300));
     if (a[i].structure_residual > 0)
@@ -350,16 +350,18 @@ void steady_start_marches_as_the_serial_one(SteadyStructure mode) {
     // min (exact) of numbers of the mesh positions, which the ranks hold to round-off: the
     // relaxed plate barely moves in 20 steps and the step stayed bit-equal; the quasi-static
     // plate moves at once, and the step follows its positions to 1e-16
-    if (mode == SteadyStructure::relax)
-      EXPECT_EQ(a[i].t, b[i].t);
-    else
-      EXPECT_NEAR(a[i].t, b[i].t, 1e-13 * a[i].t);
+    worst_t = std::max(worst_t, std::abs(a[i].t - b[i].t) / std::max(a[i].t, 1e-300));
+    if (mode == SteadyStructure::relax) EXPECT_EQ(a[i].t, b[i].t);
   }
+  // quasi-static: the pseudo-time sums 20 steps, each a min of geometric numbers that carry the
+  // positions' round-off, of the size the residuals show (<= 1.4e-14 on this box; measured
+  // 0 on 2 ranks, 1.3e-16 on 3)
+  EXPECT_LE(worst_t, 1e-13);
   if (p.comm.rank() == 0)
-    std::printf("[mpi] %d ranks, steady start (%s), %zu pseudo-steps: worst relative residual difference %.3g "
-                "(fluid residual %.3g -> %.3g, structure %.3g -> %.3g)\n", p.comm.size(),
-                mode == SteadyStructure::relax ? "relax" : "quasi-static", a.size(), worst, a[1].fluid_residual,
-                a.back().fluid_residual, a[1].structure_residual, a.back().structure_residual);
+    std::printf("[mpi] %d ranks, steady start (%s), %zu pseudo-steps: worst relative residual difference %.3g, "
+                "pseudo-time %.3g (fluid residual %.3g -> %.3g, structure %.3g -> %.3g)\n", p.comm.size(),
+                mode == SteadyStructure::relax ? "relax" : "quasi-static", a.size(), worst, worst_t,
+                a[1].fluid_residual, a.back().fluid_residual, a[1].structure_residual, a.back().structure_residual);
   EXPECT_LE(worst, 1e-12);
   EXPECT_LT(a.back().fluid_residual, 0.999);  // the march moves
   EXPECT_LT(a.back().structure_residual, 0.999);
