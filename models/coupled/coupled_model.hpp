@@ -205,7 +205,7 @@ class CoupledModel : public Model {
   CsrMatrix Jp_;
   std::vector<double> y_steady_;  // empty: start from the freestream
   std::vector<SteadyRecord> steady_history_;
-  double steady_static_probe_uz_ = NAN;  // rigid steady start: the probe's u_z of K0^-1 F [m]
+  double steady_static_probe_uz_ = NAN;  // steady start: the probe's static u_z (rigid: of K0^-1 F) [m]
   CostSplit* cost_ = nullptr;
 };
 

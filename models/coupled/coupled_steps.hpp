@@ -144,9 +144,16 @@ void pseudo_time_rk4(std::vector<double>& y, long max_steps, double tolerance, s
 enum class SteadyStructure { relax, rigid, quasi_static };
 class SteadyStructureRates {
  public:
-  // For `s` (the structure's free dofs); quasi_static factors K0.
+  // For `s` (the structure's free dofs); rigid and quasi_static factor K0.
   SteadyStructureRates(const plate::PlateStructure& s, SteadyStructure mode, double c_r) : s_(&s), mode_(mode), cr_(c_r) {
-    if (mode == SteadyStructure::quasi_static) K0_.compute(s.linear_stiffness());
+    if (mode != SteadyStructure::relax) K0_.compute(s.linear_stiffness());
+  }
+  // The static deflection of the steady start, from the state ys the march returned and its
+  // loads F: rigid, K0^-1 F (where the held plate would go: how far it is from equilibrium);
+  // otherwise the marched q itself.
+  Eigen::VectorXd static_deflection(std::span<const double> ys, const Eigen::VectorXd& F) const {
+    if (mode_ == SteadyStructure::rigid) return K0_.solve(F);
+    return Eigen::Map<const Eigen::VectorXd>(ys.data(), Eigen::Index(s_->num_free()));
   }
   // The pseudo-time constant of this step (quasi_static), from its step size.
   void set_tau(double tau) { tau_ = tau; }

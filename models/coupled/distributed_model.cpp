@@ -372,6 +372,10 @@ void DistributedCoupledModel::summarize(double t, std::span<const double> y, Sum
     s["steady_structure_residual"] = last.structure_residual;
     s.declare({"steady_steps"}, SummaryKind::counter);
     s.declare({"steady_pseudo_time", "steady_fluid_residual", "steady_structure_residual"}, SummaryKind::diagnostic);
+    if (!std::isnan(steady_static_probe_uz_)) {
+      s["steady_static_probe_uz"] = steady_static_probe_uz_;
+      s.declare({"steady_static_probe_uz"}, SummaryKind::diagnostic);
+    }
   }
 }
 

@@ -159,6 +159,7 @@ class DistributedCoupledModel final : public Model {
   long global_size_ = 0;    // of the state over all ranks
   std::vector<double> y_steady_;  // empty: start from the freestream
   std::vector<CoupledModel::SteadyRecord> steady_history_;
+  double steady_static_probe_uz_ = NAN;  // the serial model's (the same on every rank) [m]
   std::vector<double> ysj_;  // rank 0: (q, v, W_e = 0) for the plate's Jacobian
   CsrMatrix Jp_;
   mutable std::vector<double> ys_, xs_, vs_, vp_, x_, v_, pw_, pw_sum_, halo_;

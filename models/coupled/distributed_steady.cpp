@@ -85,6 +85,11 @@ void DistributedCoupledModel::relax_to_steady(const CoupledModel::SteadyOptions&
       [&](const std::vector<double>& k1, const std::vector<double>& yy) { return norm2(k1) / norm2(yy); },
       [&](const std::vector<double>& yy) { return structure_static_residual(yy); },  // F_ of f(y, k1)
       rigid);
+  // the serial start's static deflection at the probe, from rank 0's structure and loads
+  double probe_uz = 0.0;
+  if (nv > 0 && probes_.probe_dof >= 0)
+    probe_uz = structure_rates.static_deflection(structure_range_.view(std::span<const double>(y)), F_)(probes_.probe_dof);
+  steady_static_probe_uz_ = comm_.sum(probe_uz);
   auto ys = structure_range_.view(std::span<double>(y));
   std::fill(ys.begin() + std::ptrdiff_t(nv), ys.end(), 0.0);  // at rest
   if (work_.size > 0) work_.view(std::span<double>(y))[0] = 0.0;

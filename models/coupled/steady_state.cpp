@@ -133,12 +133,9 @@ void CoupledModel::relax_to_steady(const SteadyOptions& o) {
                norm2(fluid_range_.view(std::span<const double>(yy)));
       },
       [&](const std::vector<double>& yy) { return structure_static_residual(yy, F_); }, rigid);  // F_ of f(y, k1)
-  if (rigid) {
-    // F_: the loads of the march's last evaluation, f(y, k1) at the y it returned
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> K(setup_.structure->linear_stiffness());
-    const Eigen::VectorXd qs = K.solve(F_);
-    steady_static_probe_uz_ = probes_.probe_dof >= 0 ? qs(probes_.probe_dof) : 0.0;
-  }
+  // F_: the loads of the march's last evaluation, f(y, k1) at the y it returned
+  const Eigen::VectorXd qs = structure_rates.static_deflection(structure_range_.view(std::span<const double>(y)), F_);
+  steady_static_probe_uz_ = probes_.probe_dof >= 0 ? qs(probes_.probe_dof) : 0.0;
   auto ys = structure_range_.view(std::span<double>(y));
   std::fill(ys.begin() + std::ptrdiff_t(n), ys.end(), 0.0);  // at rest
   work_.view(std::span<double>(y))[0] = 0.0;

@@ -345,6 +345,9 @@ TEST(CoupledTime, SteadyStartStaticReachesTheRelaxedStateAtTheFluidsStep) {
   EXPECT_EQ(l.at("steady_steps"), q.at("steady_steps"));
   const double q0 = quasi.history.column(quasi.history.find("probe_uz")).front();
   EXPECT_EQ(light.history.column(light.history.find("probe_uz")).front(), q0);
+  // the summary's static deflection is the steady state's, the one the run started from
+  EXPECT_EQ(q.at("steady_static_probe_uz"), q0);
+  EXPECT_EQ(r.at("steady_static_probe_uz"), relax.history.column(relax.history.find("probe_uz")).front());
   // 5e-4 m is 1 % of the plate's thickness: the corotational plate's static state is the linear
   // one to a multiple of (w / h)^2 ~ 1e-4 (membrane stiffening; measured 1.3e-4)
   EXPECT_NEAR(c.at("probe_uz"), q.at("probe_uz"), 1e-3 * std::abs(q.at("probe_uz")));

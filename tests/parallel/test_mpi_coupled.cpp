@@ -351,7 +351,9 @@ void steady_start_marches_as_the_serial_one(SteadyStructure mode) {
     // relaxed plate barely moves in 20 steps and the step stayed bit-equal; the quasi-static
     // plate moves at once, and the step follows its positions to 1e-16
     worst_t = std::max(worst_t, std::abs(a[i].t - b[i].t) / std::max(a[i].t, 1e-300));
-    if (mode == SteadyStructure::relax) EXPECT_EQ(a[i].t, b[i].t);
+    if (mode == SteadyStructure::relax) {
+      EXPECT_EQ(a[i].t, b[i].t);
+    }
   }
   // quasi-static: the pseudo-time sums 20 steps, each a min of geometric numbers that carry the
   // positions' round-off, of the size the residuals show (<= 1.4e-14 on this box; measured
