@@ -3,6 +3,7 @@
 add_library(dela_core STATIC
   core/coalescence.cpp
   core/config.cpp
+  core/field_series.cpp
   core/interrupt.cpp
   core/model.cpp
   core/output.cpp

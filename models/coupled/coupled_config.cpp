@@ -2,6 +2,7 @@
 #include "coupled/coupled_config.hpp"
 
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "coupled/wing_case.hpp"
@@ -16,6 +17,19 @@ void declare_coupled_options(Schema& s) {
   plate::declare_plate_options(s);
   declare_options<CoupledOptions>(s);
   declare_wing_options(s);
+}
+
+std::string fluid_mesh_description(const fem::SimplexMesh& m) {
+  const fem::CellQuality q = fem::cell_quality(m);
+  double c[3] = {0, 0, 0};
+  const int* n = m.cell(q.worst_cell);
+  for (int a = 0; a < 4; ++a)
+    for (int k = 0; k < 3; ++k) c[k] += 0.25 * m.x[3 * std::size_t(n[a]) + std::size_t(k)];
+  std::ostringstream o;
+  o << "fluid mesh: " << m.num_nodes() << " nodes, " << m.num_cells() << " tetrahedra; cell quality (mean ratio, "
+    << "regular 1): worst " << format_real(q.worst, 3) << " at (" << format_real(c[0], 4) << ", "
+    << format_real(c[1], 4) << ", " << format_real(c[2], 4) << ") m, " << q.below << " below " << q.threshold;
+  return o.str();
 }
 
 std::unique_ptr<CoupledModel> make_coupled_model(const Config& case_config) {
@@ -43,6 +57,7 @@ std::unique_ptr<CoupledModel> make_coupled_model(const Config& case_config) {
   for (double& x : cs.fluid.moment_center) x *= L;
   cs.fluid.q_ref *= rho * a * a;
   cs.fluid.exact = nullptr;
+  if (wing.built) std::clog << fluid_mesh_description(cs.fluid.mesh) << "\n";
 
   const auto dyn = plate::make_plate_dynamics(c, {});
   cs.structure = dyn->structure_ptr();

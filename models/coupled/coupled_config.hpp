@@ -94,6 +94,9 @@ inline CoupledModel::SteadyOptions steady_options(const CoupledOptions& o) {
 }
 
 void declare_coupled_options(Schema& s);
+// One line on a 3-D fluid mesh for the run's log: nodes, tetrahedra and the cell quality (the
+// worst mean ratio, where it is, how many cells fall below 0.1).
+std::string fluid_mesh_description(const fem::SimplexMesh& m);
 // Throws InputError naming the key for bad input (a surface map that fails names
 // coupled.upper_groups / lower_groups / map_tolerance).
 std::unique_ptr<CoupledModel> make_coupled_model(const Config& c);

@@ -9,7 +9,9 @@
 #include <set>
 #include <stdexcept>
 
+#include "euler/euler_output.hpp"
 #include "euler/gas.hpp"
+#include "fem/vtu.hpp"
 #include "plate_fe/surface.hpp"
 
 namespace dela::coupled {
@@ -155,6 +157,30 @@ void CoupledModel::rhs_staged(double t, std::span<const double> y, std::span<dou
     cost_->wall += t1 - t0, cost_->mesh += t2 - t1, cost_->fluid += t3 - t2;
     cost_->loads += t4 - t3, cost_->structure += t5 - t4, ++cost_->evals;
   }
+}
+
+std::vector<FieldFile> CoupledModel::field_files(double t, std::span<const double> y) const {
+  std::vector<double> x, v, xf;
+  mesh_state(y, x, v);
+  motion_->set(&x, &v);
+  auto flow = euler::flow_fields(*fluid_, t, fluid_range_.view(y), xf);
+  motion_->set(&x_, &v_);  // the rhs's own buffers again
+  flow.push_back({"mesh_velocity", 3, v});
+  const auto& s = *setup_.structure;
+  const auto ys = structure_range_.view(y);
+  const std::size_t n = s.num_free();
+  const Eigen::VectorXd u = s.expand(CMap(ys.data(), Eigen::Index(n)));
+  const Eigen::VectorXd ud = s.expand(CMap(ys.data() + n, Eigen::Index(n)));
+  fem::TriMesh deformed = s.mesh();
+  std::vector<fem::PointField> plate = {{"displacement", {}}, {"rotation", {}}, {"velocity", {}}};
+  for (std::size_t i = 0; i < deformed.num_nodes(); ++i) {
+    const Eigen::Index k = Eigen::Index(6 * i);
+    plate[0].values.push_back(u.segment<3>(k));
+    plate[1].values.push_back(u.segment<3>(k + 3));
+    plate[2].values.push_back(ud.segment<3>(k));
+    deformed.nodes[i] += u.segment<3>(k);
+  }
+  return {{"flow", fem::simplex_vtu_text(fluid_->mesh(), xf, flow)}, {"plate", fem::vtu_text(deformed, plate)}};
 }
 
 void CoupledModel::freestream_state(std::span<double> y0, bool with_motion) const {

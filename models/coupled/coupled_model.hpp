@@ -105,6 +105,10 @@ class CoupledModel : public Model {
   std::vector<std::string> diagnostic_names() const override;
   void diagnostics(double t, std::span<const double> y, std::span<double> out) const override;
   void summarize(double t, std::span<const double> y, Summary& s) const override;
+  // "flow": the fluid on its moving mesh (node positions of y; rho, velocity, p, Mach, Cp,
+  // entropy, mesh_velocity); "plate": the plate's triangles at their deformed positions
+  // (displacement, rotation, velocity).
+  std::vector<FieldFile> field_files(double t, std::span<const double> y) const override;
 
   // --- for analyses and tests --------------------------------------------------------
   const euler::EulerModel& fluid() const { return *fluid_; }

@@ -26,6 +26,10 @@ std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const par
                    "it needs the Jacobian of the whole right-hand side (allowed on ranks: gmres)");
   if (method == "imex" && solver == "dense" && c.text("integrator.jacobian") != "model")
     c.fail("integrator.jacobian", ranks + "imex with difference-quotient Jacobians is not distributed (allowed on ranks: model)");
+  // The field files (flow.vtu, plate.vtu, run.fields_dt's series) need the whole fluid on one
+  // process: a serial run writes them; on ranks none are written.
+  if (c.schema().find("run.fields_dt") && c.real("run.fields_dt") > 0)
+    c.fail("run.fields_dt", ranks + "the coupled model's field frames are written by serial runs only (allowed on ranks: 0)");
   // The setup as a serial run builds it (the serial model is built once per rank and dropped:
   // coupled_config.hpp does not yet expose its setup on its own), without its steady start: the
   // ranks relax to the steady state together (distributed_steady.cpp).

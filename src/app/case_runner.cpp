@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "core/errors.hpp"
+#include "core/field_series.hpp"
 #include "core/interrupt.hpp"
 #include "git_revision.hpp"
 #include "core/plot.hpp"
@@ -225,7 +226,15 @@ CaseResult run_raw(RawConfig raw, const std::vector<std::string>& overrides,
 
 void run_transient(AnalysisContext& ctx) {
   auto model = ctx.make_model();
-  const TransientResult r = ctx.transient(*model);
+  const TransientOptions opt = TransientOptions::from(ctx.cfg);
+  FieldSeries fields(ctx.out, opt.t0, opt.fields_dt);
+  const TransientResult r =
+      ctx.transient(*model, [&](double t, std::span<const double> y) { fields.observe(*model, t, y); });
+  if (!r.y.empty()) fields.final(*model, r.t_reached, r.y);  // the last good state after a failure
+  if (fields.frames() > 0) {
+    ctx.result.summary["field_frames"] = double(fields.frames());
+    ctx.result.summary.declare("field_frames", SummaryKind::counter);
+  }
   if (!r.failed) {
     model->summarize(r.t_reached, r.y, ctx.result.summary);
     model->summarize_history(r.history, ctx.result.summary);

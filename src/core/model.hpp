@@ -126,6 +126,12 @@ struct StateDistribution {
   std::string partition;          // one line naming this rank's part, kept in its checkpoint
 };
 
+// A field file of a model's state, for ParaView: `name`.vtu holding the VTK XML `text`.
+struct FieldFile {
+  std::string name;
+  std::string text;
+};
+
 class Model {
  public:
   virtual ~Model() = default;
@@ -178,6 +184,10 @@ class Model {
   virtual void summarize_history(const Table& /*history*/, Summary& /*s*/) const {}
   // Called after every accepted output step; may throw SolverError to stop the run.
   virtual void post_step(double /*t*/, std::span<const double> /*y*/) {}
+  // The model's field files at (t, y) (the coupled model: its fluid and its plate), which the
+  // transient analysis writes for the final (or last good) state and every run.fields_dt
+  // (core/field_series.hpp); none by default.
+  virtual std::vector<FieldFile> field_files(double /*t*/, std::span<const double> /*y*/) const { return {}; }
 
   // --- Frozen part for the native multistage integrator ------------------------------
   virtual bool has_freezable_part() const { return false; }

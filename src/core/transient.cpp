@@ -26,6 +26,7 @@ struct RunSection {
   double t_end = TransientOptions{}.t_end;
   double output_dt = TransientOptions{}.output_dt;
   double checkpoint_dt = TransientOptions{}.checkpoint_dt;
+  double fields_dt = TransientOptions{}.fields_dt;
   double progress_s = TransientOptions{}.progress_s;
   template <class B>
   static void bind(B& b) {
@@ -39,6 +40,11 @@ struct RunSection {
         .real("checkpoint_dt", &R::checkpoint_dt,
               "interval between checkpoints of the whole state (0: none); restart with "
               "`dela run CASE --restart OUT/checkpoint.bin`",
+              Range::non_negative())
+        .real("fields_dt", &R::fields_dt,
+              "interval between field frames (fields/<name>_<k>.vtu and <name>.pvd for ParaView) of a "
+              "model that writes fields (the coupled model); a multiple of output_dt; 0: only "
+              "<name>.vtu of the final state",
               Range::non_negative())
         .real("progress_s", &R::progress_s,
               "wall seconds between progress lines on stderr (0: silent)", Range::non_negative());
@@ -66,6 +72,7 @@ TransientOptions TransientOptions::from(const Config& cfg) {
   o.t_end = r.t_end;
   o.output_dt = r.output_dt;
   o.checkpoint_dt = r.checkpoint_dt;
+  o.fields_dt = r.fields_dt;
   o.progress_s = r.progress_s;
   if (cfg.schema().find("integrator.dt")) o.fixed_dt = read_options<IntegratorStep>(cfg).dt;
   if (!(o.t_end > o.t0))
@@ -90,6 +97,20 @@ TransientOptions TransientOptions::from(const Config& cfg) {
       cfg.fail("run.checkpoint_dt", "asks for " + num(span / o.checkpoint_dt) +
                                         " checkpoint writes (at most " + num(kMaxCheckpoints) +
                                         "); give checkpoint_dt >= " + num(span / kMaxCheckpoints));
+  }
+  if (o.fields_dt > 0.0) {
+    // Frames are taken at the history's output times.
+    if (!(o.output_dt > 0.0))
+      cfg.fail("run.fields_dt", "needs run.output_dt > 0 (frames are taken at the output times); give "
+                                "output_dt, or fields_dt = 0 for the final state only");
+    const double k = o.fields_dt / o.output_dt;
+    if (k < 1.0 - 1e-9 || std::abs(k - std::round(k)) > 1e-9 * k)
+      cfg.fail("run.fields_dt", "interval " + num(o.fields_dt) + " is not a multiple of run.output_dt = " +
+                                    num(o.output_dt) + " (frames are taken at the output times); give " +
+                                    num(std::max(1.0, std::round(k)) * o.output_dt) + " or 0");
+    if (span / o.fields_dt > kMaxFieldFrames)
+      cfg.fail("run.fields_dt", "asks for " + num(span / o.fields_dt) + " field frames (at most " +
+                                    num(kMaxFieldFrames) + "); give fields_dt >= " + num(span / kMaxFieldFrames));
   }
   return o;
 }

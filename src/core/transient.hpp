@@ -38,6 +38,7 @@ struct TransientOptions {
   double t_end = 1.0;
   double output_dt = 0.0;      // 0: only the final time
   double checkpoint_dt = 0.0;  // 0: no checkpoints
+  double fields_dt = 0.0;      // field frames (core/field_series.hpp); 0: the final state only
   std::filesystem::path checkpoint_file;  // where checkpoints go
   double progress_s = 2.0;     // seconds between progress lines; <= 0: silent
   std::string progress_prefix; // before each progress line (which sub-run of a sweep)
@@ -48,6 +49,7 @@ struct TransientOptions {
   // Bounds of the work a case may ask for (history rows, checkpoint writes).
   static constexpr double kMaxRows = 1e7;
   static constexpr double kMaxCheckpoints = 1e5;
+  static constexpr double kMaxFieldFrames = 1e4;  // each a file of the whole mesh
 
   // Declares [run] options; reads them back.
   static void declare(Schema& schema);

@@ -32,6 +32,32 @@ double cell_measure(const SimplexMesh& m, const std::vector<double>& x, std::siz
   return simplex_measure(m.dim, p);
 }
 
+double cell_quality(const SimplexMesh& m, const std::vector<double>& x, std::size_t c) {
+  const int* n = m.cell(c);
+  const std::size_t d = std::size_t(m.dim);
+  double edges = 0.0;
+  for (int a = 0; a <= m.dim; ++a)
+    for (int b = a + 1; b <= m.dim; ++b)
+      for (std::size_t k = 0; k < d; ++k) {
+        const double e = x[std::size_t(n[a]) * d + k] - x[std::size_t(n[b]) * d + k];
+        edges += e * e;
+      }
+  const double v = std::abs(cell_measure(m, x, c));
+  if (!(edges > 0)) return 0.0;
+  return m.dim == 2 ? 4.0 * std::sqrt(3.0) * v / edges : 12.0 * std::cbrt(9.0 * v * v) / edges;
+}
+
+CellQuality cell_quality(const SimplexMesh& m, double threshold) {
+  CellQuality r;
+  r.threshold = threshold;
+  for (std::size_t c = 0; c < m.num_cells(); ++c) {
+    const double q = cell_quality(m, m.x, c);
+    if (q < r.worst) r.worst = q, r.worst_cell = c;
+    if (q < threshold) ++r.below;
+  }
+  return r;
+}
+
 namespace {
 
 std::string nodes_text(const int* n, int k) {

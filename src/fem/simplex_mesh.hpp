@@ -49,4 +49,20 @@ std::vector<std::string> finalize(SimplexMesh& m, const std::vector<std::pair<in
 std::vector<std::string> cell_problems(const SimplexMesh& m, const std::vector<double>& x,
                                        std::size_t max_messages = 5);
 
+// Shape quality of the cells, the mean ratio: q = 1 for the regular simplex, q -> 0 for a
+// degenerate one, independent of the cell's size:
+//   3-D  q = 12 (3 |V|)^(2/3) / sum of the 6 squared edge lengths,
+//   2-D  q = 4 sqrt(3) |A| / sum of the 3 squared edge lengths
+// (Liu & Joe 1994's mean-ratio measure; right-angled corner simplex: 0.840 in 3-D, 0.866 in 2-D).
+// A sliver (four nearly coplanar nodes with fair edges) has q near 0, which the measure test of
+// cell_problems does not see; such cells are where an explicit Euler run fails first.
+struct CellQuality {
+  double worst = 1.0;         // smallest q
+  std::size_t worst_cell = 0;
+  std::size_t below = 0;      // cells with q < threshold
+  double threshold = 0.1;
+};
+double cell_quality(const SimplexMesh& m, const std::vector<double>& x, std::size_t c);
+CellQuality cell_quality(const SimplexMesh& m, double threshold = 0.1);
+
 }  // namespace dela::fem

@@ -279,6 +279,36 @@ TEST(SimplexMesh, InvertedCellIsReportedWithItsNodes) {
   EXPECT_TRUE(found) << p.front();
 }
 
+// The mean ratio on cells whose value is known in closed form: 1 for the regular simplex at any
+// size, 12 (1/2)^(2/3) / 9 = 0.83995 for the right-angled corner tetrahedron (edges 1, 1, 1,
+// sqrt2 x 3), 4 sqrt3 (1/2) / 4 = 0.86603 for the right isosceles triangle; a sliver (a unit
+// square's corners lifted alternately by eps: V = eps / 3, edges 4 (1 + eps^2) + 2 x 2) has
+// 12 eps^(2/3) / (8 + 4 eps^2), to 0 as eps^(2/3); the worst cell and the count below the
+// threshold are found among them.
+TEST(SimplexMesh, CellQualityIsTheMeanRatio) {
+  SimplexMesh t;
+  t.dim = 3;
+  const double s = 2.5, eps = 1e-3;
+  t.x = {s, s, s, s, -s, -s, -s, s, -s, -s, -s, s,  // regular: alternate corners of a cube
+         0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1,          // right-angled corner
+         0, 0, 0, 1, 0, eps, 1, 1, 0, 0, 1, eps};     // sliver
+  t.cells = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  EXPECT_NEAR(cell_quality(t, t.x, 0), 1.0, 1e-14);
+  EXPECT_NEAR(cell_quality(t, t.x, 1), 12.0 * std::cbrt(0.25) / 9.0, 1e-14);
+  const double sliver = cell_quality(t, t.x, 2);
+  EXPECT_NEAR(sliver, 12.0 * std::cbrt(eps * eps) / (8.0 + 4.0 * eps * eps), 1e-14);
+  const CellQuality q = cell_quality(t, 0.5);
+  EXPECT_EQ(q.worst_cell, 2u);
+  EXPECT_EQ(q.worst, sliver);
+  EXPECT_EQ(q.below, 1u);
+  SimplexMesh tri;
+  tri.dim = 2;
+  tri.x = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0.5, std::sqrt(3.0) / 2};
+  tri.cells = {0, 1, 2, 3, 4, 5};
+  EXPECT_NEAR(cell_quality(tri, tri.x, 0), std::sqrt(3.0) / 2, 1e-14);
+  EXPECT_NEAR(cell_quality(tri, tri.x, 1), 1.0, 1e-14);
+}
+
 TEST(GmshSimplex, PeriodicSquareFromGeo) {
   const auto geo = std::filesystem::path(DELA_SOURCE_DIR) / "input/periodic_square.geo";
   const auto cache = std::filesystem::path(DELA_BINARY_DIR) / "tests/mesh_cache";

@@ -55,6 +55,9 @@ files = sorted(f for f in os.listdir(ser) if f != "run_info.json")
 expected = files
 if pieces:
     expected = sorted([f for f in files if f != "flow.vtu"] + ["flow.pvtu"] + [f"flow_{r}.vtu" for r in range(int(nranks))])
+if os.path.basename(case).startswith("coupled"):
+    # the coupled model's field files are written by serial runs only (distributed_config.cpp)
+    expected = [f for f in expected if f not in ("flow.vtu", "plate.vtu")]
 if sorted(f for f in os.listdir(par) if f != "run_info.json") != expected:
     failures.append(f"files differ: {expected} vs {sorted(os.listdir(par))}")
 for f in ("history.csv", "convergence.csv", "wall_cp.csv", "flow.vtu"):

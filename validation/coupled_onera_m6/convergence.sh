@@ -12,9 +12,11 @@
 #   validation/coupled_onera_m6/convergence.sh OUT [RUN ...]
 # RUN: base fluid_h4 fluid_h2.5 plate_4x8 plate_8x16 dt_4e-6 dt_3e-6 (default all), and m6_30k:
 # input/coupled_m6_plate_wing.cfg itself (h = 1.37, far field 12.4 c_r, IMEX; 2 threads, about
-# 12 min idle; session 16: sigma +16.92 1/s, README.md); the far-field study (session 17): ff12_h4,
-# ff12_h3, ff12_h2.5 (the meshes of fluid_h4, base, fluid_h2.5 with the 30k mesh's far field,
-# 12.4 c_r), ff12_h2 (h = 2, RK4 4e-6 s) and ff20_h3 (h = 3 at 20 c_r);
+# 12 min idle; session 16: sigma +16.92 1/s, README.md); the far-field study (session 17):
+# ff12_h3, ff12_h2.5 (the meshes of base and fluid_h2.5 with the 30k mesh's far field,
+# 12.4 c_r), ff16_h3 (h = 3 at 16 c_r); imex_h3: the base with the 30k case's integrator (IMEX
+# ARK436L2SA, rtol 1e-3, cfl 10; 7x faster than RK4 at 6e-6 s, sigma the same to 3e-4 1/s), and
+# ff12i_hH: fluid h = H (any value) at 12.4 c_r with that integrator;
 # finished runs (summary.json present) are not run again. One run at a time, one thread. DELA
 # (default build/bin/dela) is the executable.
 mkdir -p "$1"
@@ -25,6 +27,9 @@ root=$(cd "$here/../.." && pwd)
 dela=${DELA:-$root/build/bin/dela}
 export OMP_WAIT_POLICY=passive
 base="--coupled_wing.h_over_cr=0.025 --plate_fe.structure=linear --quiet --no-plots"
+# the 30k case's integrator (input/coupled_m6_plate_wing.cfg)
+imex="--integrator.method=imex --integrator.table=ARKODE_ARK436L2SA_DIRK_6_3_4 --integrator.linear_solver=klu
+ --integrator.dt=0 --integrator.rtol=1e-3 --integrator.atol=1e-8 --integrator.cfl=10"
 for r in $runs; do
   cfg=$root/input/coupled_m6_coarse.cfg
   case $r in
@@ -36,11 +41,11 @@ for r in $runs; do
     plate_8x16) extra="--plate_fe.n_chord=8 --plate_fe.n_span=16" ;;
     dt_4e-6) extra="--integrator.dt=4e-6" ;;
     dt_3e-6) extra="--integrator.dt=3e-6" ;;
-    ff12_h4) extra="--coupled_wing.far_field=12.4 --euler_mesh.h=4 --integrator.dt=8e-6" ;;
     ff12_h3) extra="--coupled_wing.far_field=12.4" ;;
     ff12_h2.5) extra="--coupled_wing.far_field=12.4 --euler_mesh.h=2.5 --integrator.dt=5e-6" ;;
-    ff12_h2) extra="--coupled_wing.far_field=12.4 --euler_mesh.h=2 --integrator.dt=4e-6" ;;
-    ff20_h3) extra="--coupled_wing.far_field=20" ;;
+    ff12i_h*) extra="--coupled_wing.far_field=12.4 --euler_mesh.h=${r#ff12i_h} $imex" ;;
+    imex_h3) extra="$imex" ;;
+    ff16_h3) extra="--coupled_wing.far_field=16" ;;
     *) echo "unknown run $r" >&2; exit 1 ;;
   esac
   mkdir -p "$out"
