@@ -77,6 +77,7 @@ std::unique_ptr<CoupledModel> make_coupled_model(const Config& case_config) {
   const double p_inf = rho * a * a / cs.fluid.gamma;
   cs.side_pressure = {o.upper_pressure * p_inf, o.lower_pressure * p_inf};
   cs.spring.sweeps = o.spring_sweeps;
+  cs.strong_symmetry = o.strong_symmetry;
   std::unique_ptr<CoupledModel> m;
   try {
     m = std::make_unique<CoupledModel>(std::move(cs));

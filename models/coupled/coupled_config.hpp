@@ -23,6 +23,7 @@ struct CoupledOptions {
   double upper_pressure = 1.0, lower_pressure = 1.0;  // sides without fluid, / p_inf
   double map_tolerance = 1e-6;    // [m]
   int spring_sweeps = 3;
+  bool strong_symmetry = false;
   std::string start = "freestream";  // freestream | steady
   std::string point;              // plate node set of a second u_z history column
   double steady_zeta = 1.0, steady_cfl = 0.5, steady_tolerance = 1e-6;
@@ -49,6 +50,9 @@ struct CoupledOptions {
               "largest in-plane distance of a wall node from the plate planform [m]", Range::positive())
         .integer("spring_sweeps", &O::spring_sweeps, "Jacobi sweeps of the spring mesh per evaluation",
                  Range::closed(0, 50))
+        .flag("strong_symmetry", &O::strong_symmetry,
+              "remove the rate of the momentum normal to the symmetry planes at their dofs (euler/symmetry.hpp); "
+              "off: the weak symmetry flux alone")
         .text("point", &O::point,
               "plate node set whose first node's u_z is a second history column, point_uz (e.g. tip_trailing; "
               "empty: none)")

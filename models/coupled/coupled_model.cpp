@@ -11,6 +11,7 @@
 
 #include "euler/euler_output.hpp"
 #include "euler/gas.hpp"
+#include "euler/symmetry.hpp"
 #include "fem/vtu.hpp"
 #include "plate_fe/surface.hpp"
 
@@ -52,6 +53,8 @@ CoupledModel::CoupledModel(CoupledSetup setup) : setup_(std::move(setup)) {
     cls[std::size_t(n)] = 0, wall_index[std::size_t(n)] = int(w);
   }
   springs_ = std::make_unique<fem::SpringMesh>(m, cls, setup_.spring);
+  // the symmetry planes' nodes are fixed (class 1), so their normals are the reference mesh's
+  if (setup_.strong_symmetry) symmetry_normal_ = euler::symmetry_normals(*fluid_);
   for (int n : springs_->prescribed_nodes()) wall_of_prescribed_.push_back(wall_index[std::size_t(n)]);
   std::set<int> groups;
   for (const auto* list : {&setup_.map.upper_groups, &setup_.map.lower_groups})
@@ -142,6 +145,7 @@ void CoupledModel::rhs_staged(double t, std::span<const double> y, std::span<dou
     for (std::size_t k = 0; k < 3; ++k) md[3 * f + k] = v_[3 * std::size_t(free[f]) + k];
   const double t2 = cost_ ? cpu_seconds() : 0.0;
   fluid_->rhs_staged(t, fluid_range_.view(y), fluid_range_.view(ydot), mode);  // step 3
+  if (!symmetry_normal_.empty()) euler::remove_normal_momentum(fluid_->fluid_block(), symmetry_normal_, fluid_range_.view(ydot));
   const double t3 = cost_ ? cpu_seconds() : 0.0;
   // Step 4 from the state the fluid's own mass solve just recovered at this (t, y): one
   // geometry pass and one mass solve per evaluation, not two.

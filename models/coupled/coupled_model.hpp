@@ -63,6 +63,7 @@ struct CoupledSetup {
   SurfaceMapSpec map;
   std::array<double, 2> side_pressure{0.0, 0.0};        // [Pa] upper, lower side without fluid
   fem::SpringMeshOptions spring;
+  bool strong_symmetry = false;                         // euler/symmetry.hpp, at the fluid's rates
 };
 
 // omega_max [rad/s] of the linear structure (power iteration on M^-1 K0; coupled_split.cpp).
@@ -199,6 +200,7 @@ class CoupledModel : public Model {
   std::unique_ptr<fem::SpringMesh> springs_;
   std::vector<int> wall_of_prescribed_;  // per prescribed node: index in wall_nodes(), -1 fixed
   std::vector<int> mapped_faces_;        // fluid faces of the mapped wall groups
+  std::vector<double> symmetry_normal_;  // strong_symmetry: unit normal per fluid dof (else empty)
   UzProbes probes_;                      // free dofs of u_z at the plate's probe and point nodes
   StateLayout layout_;
   BlockHandle fluid_range_, structure_range_, mesh_, work_;

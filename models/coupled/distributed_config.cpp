@@ -30,6 +30,8 @@ std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const par
   // process: a serial run writes them; on ranks none are written.
   if (c.schema().find("run.fields_dt") && c.real("run.fields_dt") > 0)
     c.fail("run.fields_dt", ranks + "the coupled model's field frames are written by serial runs only (allowed on ranks: 0)");
+  if (o.strong_symmetry)
+    c.fail("coupled.strong_symmetry", ranks + "the strong symmetry condition is serial only so far (allowed on ranks: false)");
   // The setup as a serial run builds it (the serial model is built once per rank and dropped:
   // coupled_config.hpp does not yet expose its setup on its own), without its steady start: the
   // ranks relax to the steady state together (distributed_steady.cpp).

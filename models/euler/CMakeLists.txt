@@ -2,7 +2,7 @@
 # (Seber & Bendiksen 2008, Sec. II.B).
 dela_add_module(euler
   SOURCES boundary_conditions.cpp mesh_motion.cpp initial_conditions.cpp euler_model.cpp
-          euler_rhs.cpp residual_smoothing.cpp euler_config.cpp euler_output.cpp euler_transient.cpp harmonic_fit.cpp euler_steady.cpp
+          euler_rhs.cpp residual_smoothing.cpp euler_config.cpp euler_output.cpp symmetry.cpp euler_transient.cpp harmonic_fit.cpp euler_steady.cpp
           euler_mesh_study.cpp steady_checkpoint.cpp distributed_mesh.cpp distributed_transient.cpp distributed_steady.cpp
           register.cpp
   LIBS dela_fem dela_parallel)

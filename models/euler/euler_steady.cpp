@@ -37,6 +37,7 @@
 #include "euler/gas.hpp"
 #include "euler/residual_smoothing.hpp"
 #include "euler/steady_checkpoint.hpp"
+#include "euler/symmetry.hpp"
 #include "fem/p1_geometry.hpp"
 
 namespace dela::euler {
@@ -80,16 +81,7 @@ class LocalTimeStepping final : public Model {
     }
   }
   double stable_step(double, std::span<const double>) const override { return 1.0; }
-  void project_normal_momentum(std::span<double> f) const {
-    const auto b = m_.fluid_block();
-    const std::size_t d = b.components - 2;
-    for (std::size_t i = 0; i < b.count; ++i) {
-      const double* n = &nhat_[i * d];
-      double fn = 0.0;
-      for (std::size_t r = 0; r < d; ++r) fn += f[b.index(i, 1 + r)] * n[r];
-      for (std::size_t r = 0; r < d; ++r) f[b.index(i, 1 + r)] -= fn * n[r];
-    }
-  }
+  void project_normal_momentum(std::span<double> f) const { remove_normal_momentum(m_.fluid_block(), nhat_, f); }
 
  private:
   M& m_;
@@ -97,30 +89,6 @@ class LocalTimeStepping final : public Model {
   int irs_sweeps_;
   std::vector<double> dt_, irs_work_, nhat_;
 };
-
-// Unit normal per dof of the faces whose condition is `symmetry` (zero elsewhere): the sum of
-// their outward face normals (fem::face_normals), which on a plane all point one way. The
-// projection n n^T does not depend on the sign.
-std::vector<double> symmetry_normals(const EulerModel& m) {
-  const auto& mesh = m.mesh();
-  const int d = m.dim();
-  std::vector<double> nf;
-  fem::face_normals(mesh, m.graph(), mesh.x, nf);
-  std::vector<double> n(std::size_t(m.graph().num_dofs * d), 0.0);
-  for (std::size_t f = 0; f < mesh.num_faces(); ++f) {
-    const auto it = m.setup().boundary.find(mesh.groups[std::size_t(mesh.face_group[f])]);
-    if (it == m.setup().boundary.end() || it->second != "symmetry") continue;
-    const int* fn = mesh.face(f);
-    for (int k = 0; k < d; ++k)
-      for (int r = 0; r < d; ++r) n[std::size_t(mesh.dof[std::size_t(fn[k])] * d + r)] += nf[f * std::size_t(d) + std::size_t(r)];
-  }
-  for (std::size_t i = 0; i < std::size_t(m.graph().num_dofs); ++i) {
-    double s = 0.0;
-    for (int r = 0; r < d; ++r) s += n[i * std::size_t(d) + std::size_t(r)] * n[i * std::size_t(d) + std::size_t(r)];
-    for (int r = 0; r < d && s > 0; ++r) n[i * std::size_t(d) + std::size_t(r)] /= std::sqrt(s);
-  }
-  return n;
-}
 
 // The `count` dofs of largest |g_rho / V| (the stall's location): residual_nodes.csv.
 std::string worst_nodes_csv(EulerModel& m, std::span<const double> y, std::vector<double>& f, long count) {

@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/errors.hpp"
 #include "coupled/coupled_model.hpp"
+#include "euler/symmetry.hpp"
 #include "fem/simplex_box.hpp"
 
 namespace dela::coupled {
@@ -178,6 +180,65 @@ TEST(CoupledRhs, AWallPushedThroughTheMeshIsARecoverableError) {
   m.rhs(0.0, y, ydot);  // the undeformed state is fine
   set_structure(m, y, shape(s, 0.6, 0.0), Eigen::VectorXd::Zero(Eigen::Index(s.num_free())));
   EXPECT_THROW(m.rhs(0.0, y, ydot), RecoverableStateError);
+}
+
+// strong_symmetry (euler/symmetry.hpp) on the box with ymin a symmetry plane meeting the wall at
+// the plate's edge y = 0: a non-uniform flow (a velocity with a y component everywhere) over a
+// deflected, moving plate. With it the momentum rate normal to the plane is zero at every
+// symmetry dof (round-off of the rates' scale) and every other rate is the weak condition's to
+// the bit; without it that normal rate is O(1) of the momentum rates.
+TEST(CoupledRhs, StrongSymmetryRemovesOnlyTheNormalMomentumRateAtSymmetryDofs) {
+  auto make = [](bool strong) {
+    auto c = setup(4, 4, plate::Kinematics::corotational, "wall", 0.3);
+    c.fluid.boundary["ymin"] = "symmetry";
+    c.fluid.initial = [](double, const double* x, double* W) {
+      const double u = 0.3 * 340.0, v = 20.0 * std::sin(3.0 * x[0] + 1.0), w = 5.0 * x[2];
+      W[0] = kRho, W[1] = kRho * u, W[2] = kRho * v, W[3] = kRho * w;
+      W[4] = kP / (kGamma - 1) + 0.5 * kRho * (u * u + v * v + w * w);
+    };
+    c.strong_symmetry = strong;
+    return std::make_unique<CoupledModel>(std::move(c));
+  };
+  auto weak = make(false), strong = make(true);
+  std::vector<double> y(weak->size());
+  weak->initial_state(y);
+  const auto& s = *weak->setup().structure;
+  set_structure(*weak, y, shape(s, 0.01, 0.001), shape(s, 0.5, 0.05));
+  std::vector<double> fw(y.size()), fs(y.size());
+  weak->rhs(0.0, y, fw);
+  strong->rhs(0.0, y, fs);
+  const auto nhat = euler::symmetry_normals(weak->fluid());
+  const auto b = weak->fluid().fluid_block();
+  const std::size_t off = weak->fluid_range().offset;
+  std::vector<char> momentum(y.size(), 0);
+  double scale = 0, normal_weak = 0, normal_strong = 0;
+  std::size_t sym = 0;
+  for (std::size_t i = 0; i < b.count; ++i) {
+    double nw = 0, ns = 0, nn = 0;
+    for (std::size_t r = 0; r < 3; ++r) {
+      const std::size_t k = off + b.index(i, 1 + r);
+      momentum[k] = 1;
+      scale = std::max(scale, std::abs(fw[k]));
+      nw += fw[k] * nhat[3 * i + r], ns += fs[k] * nhat[3 * i + r], nn += nhat[3 * i + r] * nhat[3 * i + r];
+    }
+    if (nn == 0) continue;
+    ++sym;
+    EXPECT_NEAR(nn, 1.0, 1e-14);
+    EXPECT_NEAR(nhat[3 * i + 1] * nhat[3 * i + 1], 1.0, 1e-14);  // the plane y = 0
+    normal_weak = std::max(normal_weak, std::abs(nw)), normal_strong = std::max(normal_strong, std::abs(ns));
+  }
+  std::printf("strong symmetry: %zu dofs on the plane; normal momentum rate %.3g (weak) -> %.3g (strong), "
+              "momentum rates up to %.3g\n", sym, normal_weak, normal_strong, scale);
+  EXPECT_EQ(sym, 5u * 3u);  // the ymin face of the 4 x 4 x 2 box: 5 x 3 nodes
+  EXPECT_GT(normal_weak, 1e-2 * scale);
+  EXPECT_LT(normal_strong, 1e-13 * scale);
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < y.size(); ++k)
+    if (fw[k] != fs[k]) {
+      ++differ;
+      EXPECT_TRUE(momentum[k]) << k;
+    }
+  EXPECT_GT(differ, 0u);
 }
 
 }  // namespace

@@ -16,7 +16,9 @@
 # ff12_h3, ff12_h2.5 (the meshes of base and fluid_h2.5 with the 30k mesh's far field,
 # 12.4 c_r), ff16_h3 (h = 3 at 16 c_r); imex_h3: the base with the 30k case's integrator (IMEX
 # ARK436L2SA, rtol 1e-3, cfl 10; 7x faster than RK4 at 6e-6 s, sigma the same to 3e-4 1/s), and
-# ff12i_hH: fluid h = H (any value) at 12.4 c_r with that integrator;
+# ff12i_hH: fluid h = H (any value) at 12.4 c_r with that integrator; ssR_hH: far field R c_r,
+# fluid h = H, that integrator and coupled.strong_symmetry = true (euler/symmetry.hpp); ss_30k:
+# the 30k case with strong symmetry (THREADS threads, default 1);
 # finished runs (summary.json present) are not run again. One run at a time, one thread. DELA
 # (default build/bin/dela) is the executable.
 mkdir -p "$1"
@@ -44,6 +46,10 @@ for r in $runs; do
     ff12_h3) extra="--coupled_wing.far_field=12.4" ;;
     ff12_h2.5) extra="--coupled_wing.far_field=12.4 --euler_mesh.h=2.5 --integrator.dt=5e-6" ;;
     ff12i_h*) extra="--coupled_wing.far_field=12.4 --euler_mesh.h=${r#ff12i_h} $imex" ;;
+    ss_30k) cfg=$root/input/coupled_m6_plate_wing.cfg
+      extra="--coupled.strong_symmetry=true --run.t_end=0.2 --run.output_dt=0.0005 --euler.threads=${THREADS:-1}" ;;
+    ss*_h*) ff=${r#ss} h=${r##*_h}
+      extra="--coupled.strong_symmetry=true --coupled_wing.far_field=${ff%%_h*} --euler_mesh.h=$h $imex" ;;
     imex_h3) extra="$imex" ;;
     ff16_h3) extra="--coupled_wing.far_field=16" ;;
     *) echo "unknown run $r" >&2; exit 1 ;;
