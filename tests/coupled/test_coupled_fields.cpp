@@ -12,23 +12,10 @@
 #include "core/config.hpp"
 #include "core/output.hpp"
 #include "coupled/coupled_config.hpp"
+#include "box_case.hpp"
 
 namespace dela {
 namespace {
-
-// The box of test_coupled_time.cpp: a simply supported plate as the floor of a fluid box.
-std::string box_case(const std::string& extra = "") {
-  return "[case]\nmodel = coupled\nanalysis = transient\n[run]\nt_end = 1e-3\noutput_dt = 2.5e-4\n"
-         "[integrator]\nmethod = erk\n"
-         "[coupled]\nrho_inf = 1.2\na_inf = 3400\nupper_groups = zmin\n"
-         "[euler]\nmach = 0.5\nthreads = 1\nkappa2 = 0\n"
-         "[euler_mesh]\nbox_n = 4, 4, 2\nbox_lo = 0, 0, 0\nbox_hi = 1, 1, 0.5\n"
-         "[euler_boundary]\nzmin = wall\nxmin = farfield\nxmax = farfield\nymin = farfield\nymax = farfield\n"
-         "zmax = farfield\n"
-         "[plate_fe]\nstructure = linear\nn_chord = 4\nn_span = 4\nE = 7e10\nnu = 0.3\nrho = 2700\n"
-         "thickness = 0.05\nmass = lumped\nsupports = root, tip: uz, ry, uy; leading, trailing: uz, rx, ux\n"
-         "probe = centre\ninitial = mode_velocity\ninitial_mode = 1\ninitial_velocity = 1.0\n" + extra;
-}
 
 // The numbers of the DataArray whose opening tag contains `tag` (a Name="..." or the Points').
 std::vector<double> data_array(const std::string& vtu, const std::string& tag) {
@@ -49,7 +36,7 @@ std::vector<double> data_array(const std::string& vtu, const std::string& tag) {
 // and the plate file's points the reference nodes plus the displacement it lists (to the 12
 // printed digits).
 TEST(CoupledFields, FilesHoldTheSurfaceTheFluidAndThePlateShare) {
-  auto m = coupled::make_coupled_model(load_case(RawConfig::from_text(box_case(), "box")));
+  auto m = coupled::make_coupled_model(load_case(RawConfig::from_text(box_case("method = erk"), "box")));
   std::vector<double> y(m->size());
   m->initial_state(y);
   const auto sr = m->structure_range();
@@ -110,7 +97,7 @@ TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
   RunOptions o;
   o.progress = false;
   o.output_dir = dir;
-  const CaseResult r = run_case_text(box_case(), "box", {"run.fields_dt=5e-4"}, o);
+  const CaseResult r = run_case_text(box_case("method = erk"), "box", {"run.output_dt=2.5e-4", "run.fields_dt=5e-4"}, o);
   ASSERT_FALSE(r.failed) << r.failure;
   EXPECT_EQ(r.summary.at("field_frames"), 3.0);
   for (const char* name : {"flow", "plate"}) {
@@ -129,7 +116,7 @@ TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
   const auto plain = std::filesystem::path(testing::TempDir()) / "coupled_fields_plain";
   std::filesystem::remove_all(plain);
   o.output_dir = plain;
-  const CaseResult p = run_case_text(box_case(), "box", {}, o);
+  const CaseResult p = run_case_text(box_case("method = erk"), "box", {"run.output_dt=2.5e-4"}, o);
   ASSERT_FALSE(p.failed) << p.failure;
   EXPECT_TRUE(std::filesystem::exists(plain / "flow.vtu"));
   EXPECT_TRUE(std::filesystem::exists(plain / "plate.vtu"));
