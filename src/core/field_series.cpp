@@ -14,9 +14,11 @@ void FieldSeries::observe(const Model& m, double t, std::span<const double> y) {
   // frame times are output times (fields_dt a multiple of output_dt); checkpoint boundaries
   // and t_end in between are not frames
   if (k < next_ || std::abs(x - double(k)) > 1e-9 * std::max(1.0, x)) return;
+  const std::vector<FieldFile> files = m.field_files(t, y);
+  if (files.empty()) return;  // a model without fields: no frames to count
   char stem[32];
   std::snprintf(stem, sizeof stem, "_%05ld.vtu", k);
-  for (const FieldFile& f : m.field_files(t, y)) {
+  for (const FieldFile& f : files) {
     const std::string file = "fields/" + f.name + stem;
     out_->write(file, f.text);
     series_[f.name].emplace_back(t, file);

@@ -124,5 +124,26 @@ TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
   EXPECT_EQ(read(plain / "flow.vtu"), read(dir / "flow.vtu"));
 }
 
+// fields_dt on a model without fields (the ODE verification model): a valid case, nothing written
+// for it and no frames counted.
+TEST(CoupledFields, AModelWithoutFieldsWritesNoFrames) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "no_fields_series";
+  std::filesystem::remove_all(dir);
+  RunOptions o;
+  o.progress = false;
+  o.output_dir = dir;
+  const CaseResult r = run_case_text("[case]\nmodel = verification_ode\n[run]\nt_end = 1\noutput_dt = 0.25\n"
+                                     "fields_dt = 0.5\n[integrator]\ndt = 0.05\n",
+                                     "ode", {}, o);
+  ASSERT_FALSE(r.failed) << r.failure;
+  EXPECT_EQ(r.summary.count("field_frames"), 0u);
+  EXPECT_TRUE(std::filesystem::exists(dir / "history.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "fields"));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_NE(e.path().extension(), ".pvd");
+    EXPECT_NE(e.path().extension(), ".vtu");
+  }
+}
+
 }  // namespace
 }  // namespace dela
