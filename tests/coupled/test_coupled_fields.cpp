@@ -89,15 +89,20 @@ std::string read(const std::filesystem::path& p) {
   return s.str();
 }
 
-// run.fields_dt = 2 x output_dt over four output intervals: frames at t = 0, 5e-4 and 1e-3
-// (k = 0, 1, 2), the .pvd listing them with their times, flow.vtu the last frame's state.
-TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
-  const auto dir = std::filesystem::path(testing::TempDir()) / "coupled_fields_series";
+// The case `text` run into the fresh (emptied) folder `dir`.
+CaseResult run_into(const std::filesystem::path& dir, const std::string& text, const std::vector<std::string>& overrides) {
   std::filesystem::remove_all(dir);
   RunOptions o;
   o.progress = false;
   o.output_dir = dir;
-  const CaseResult r = run_case_text(box_case("method = erk"), "box", {"run.output_dt=2.5e-4", "run.fields_dt=5e-4"}, o);
+  return run_case_text(text, dir.filename().string(), overrides, o);
+}
+
+// run.fields_dt = 2 x output_dt over four output intervals: frames at t = 0, 5e-4 and 1e-3
+// (k = 0, 1, 2), the .pvd listing them with their times, flow.vtu the last frame's state.
+TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / "coupled_fields_series";
+  const CaseResult r = run_into(dir, box_case("method = erk"), {"run.output_dt=2.5e-4", "run.fields_dt=5e-4"});
   ASSERT_FALSE(r.failed) << r.failure;
   EXPECT_EQ(r.summary.at("field_frames"), 3.0);
   for (const char* name : {"flow", "plate"}) {
@@ -114,9 +119,7 @@ TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
   }
   // without fields_dt: the final state only
   const auto plain = std::filesystem::path(testing::TempDir()) / "coupled_fields_plain";
-  std::filesystem::remove_all(plain);
-  o.output_dir = plain;
-  const CaseResult p = run_case_text(box_case("method = erk"), "box", {"run.output_dt=2.5e-4"}, o);
+  const CaseResult p = run_into(plain, box_case("method = erk"), {"run.output_dt=2.5e-4"});
   ASSERT_FALSE(p.failed) << p.failure;
   EXPECT_TRUE(std::filesystem::exists(plain / "flow.vtu"));
   EXPECT_TRUE(std::filesystem::exists(plain / "plate.vtu"));
@@ -128,13 +131,8 @@ TEST(CoupledFields, SeriesAtFieldsDtAndTheFinalState) {
 // for it and no frames counted.
 TEST(CoupledFields, AModelWithoutFieldsWritesNoFrames) {
   const auto dir = std::filesystem::path(testing::TempDir()) / "no_fields_series";
-  std::filesystem::remove_all(dir);
-  RunOptions o;
-  o.progress = false;
-  o.output_dir = dir;
-  const CaseResult r = run_case_text("[case]\nmodel = verification_ode\n[run]\nt_end = 1\noutput_dt = 0.25\n"
-                                     "fields_dt = 0.5\n[integrator]\ndt = 0.05\n",
-                                     "ode", {}, o);
+  const CaseResult r = run_into(dir, "[case]\nmodel = verification_ode\n[run]\nt_end = 1\noutput_dt = 0.25\n"
+                                     "fields_dt = 0.5\n[integrator]\ndt = 0.05\n", {});
   ASSERT_FALSE(r.failed) << r.failure;
   EXPECT_EQ(r.summary.count("field_frames"), 0u);
   EXPECT_TRUE(std::filesystem::exists(dir / "history.csv"));

@@ -186,7 +186,7 @@ TEST(CoupledRhs, AWallPushedThroughTheMeshIsARecoverableError) {
 // the plate's edge y = 0: a non-uniform flow (a velocity with a y component everywhere) over a
 // deflected, moving plate. With it the momentum rate normal to the plane is zero at every
 // symmetry dof (round-off of the rates' scale) and every other rate is the weak condition's to
-// the bit; without it that normal rate is O(1) of the momentum rates.
+// the bit; without it that normal rate is a few % of the momentum rates (measured 4.5 %).
 TEST(CoupledRhs, StrongSymmetryRemovesOnlyTheNormalMomentumRateAtSymmetryDofs) {
   auto make = [](bool strong) {
     auto c = setup(4, 4, plate::Kinematics::corotational, "wall", 0.3);
