@@ -26,20 +26,20 @@ std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const par
                    "it needs the Jacobian of the whole right-hand side (allowed on ranks: gmres)");
   if (method == "imex" && solver == "dense" && c.text("integrator.jacobian") != "model")
     c.fail("integrator.jacobian", ranks + "imex with difference-quotient Jacobians is not distributed (allowed on ranks: model)");
-  // The field files (flow.vtu, plate.vtu, run.fields_dt's series) need the whole fluid on one
-  // process: a serial run writes them; on ranks none are written.
-  if (c.schema().find("run.fields_dt") && c.real("run.fields_dt") > 0)
-    c.fail("run.fields_dt", ranks + "the coupled model's field frames are written by serial runs only (allowed on ranks: 0)");
-  if (o.strong_symmetry)
-    c.fail("coupled.strong_symmetry", ranks + "the strong symmetry condition is serial only so far (allowed on ranks: false)");
-  // The setup as a serial run builds it (the serial model is built once per rank and dropped:
-  // coupled_config.hpp does not yet expose its setup on its own), without its steady start: the
-  // ranks relax to the steady state together (distributed_steady.cpp).
+  // The setup as a serial run builds it, without its steady start: the ranks relax to the
+  // steady state together (distributed_steady.cpp). The serial model is built on every rank
+  // (coupled_config.hpp does not yet expose its setup on its own); rank 0 keeps it to write
+  // the field files of the gathered state (flow.vtu, plate.vtu, run.fields_dt's series).
   RawConfig raw = c.raw();
   raw.set("coupled.start", "freestream", "mpirun (the steady start is marched on the ranks)");
   const Config setup_config(std::move(raw), c.schema());
   CoupledSetup cs;
-  parallel::all_or_none(world, [&] { cs = make_coupled_model(setup_config)->setup(); });
+  std::unique_ptr<const CoupledModel> writer;
+  parallel::all_or_none(world, [&] {
+    auto serial = make_coupled_model(setup_config);
+    cs = serial->setup();
+    if (world.rank() == 0) writer = std::move(serial);
+  });
   const long nodes = cs.fluid.mesh.num_dofs;
   if (world.size() > nodes)
     throw InputError("command line", "mpirun -np",
@@ -47,7 +47,7 @@ std::unique_ptr<Model> make_distributed_coupled_model(const Config& c, const par
                          " nodes; use at most as many ranks as nodes");
   std::unique_ptr<DistributedCoupledModel> m;
   try {
-    m = std::make_unique<DistributedCoupledModel>(std::move(cs), world);
+    m = std::make_unique<DistributedCoupledModel>(std::move(cs), world, std::move(writer));
   } catch (const std::invalid_argument& e) {
     c.fail("euler_mesh.file", e.what());
   }

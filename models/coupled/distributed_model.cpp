@@ -9,6 +9,7 @@
 
 #include "coupled/coupled_steps.hpp"
 #include "euler/gas.hpp"
+#include "euler/symmetry.hpp"
 #include "parallel/collective.hpp"
 
 namespace dela::coupled {
@@ -19,8 +20,9 @@ using CMap = Eigen::Map<const Eigen::VectorXd>;
 
 }  // namespace
 
-DistributedCoupledModel::DistributedCoupledModel(CoupledSetup setup, const parallel::Communicator& comm)
-    : comm_(comm), setup_(std::move(setup)), comm_handle_(comm.comm()) {
+DistributedCoupledModel::DistributedCoupledModel(CoupledSetup setup, const parallel::Communicator& comm,
+                                                 std::unique_ptr<const CoupledModel> writer)
+    : comm_(comm), setup_(std::move(setup)), writer_(std::move(writer)), comm_handle_(comm.comm()) {
   if (!setup_.structure) throw std::invalid_argument("coupled: no structure");
   if (setup_.dynamics.load)
     throw std::invalid_argument("coupled: the structure's loads come from the fluid (no StructureLoad)");
@@ -61,6 +63,7 @@ DistributedCoupledModel::DistributedCoupledModel(CoupledSetup setup, const paral
   fluid_ = std::make_unique<euler::DistributedEulerModel>(setup_.fluid, comm);
   setup_.fluid.mesh = fem::SimplexMesh{};
   motion_ = &fluid_->local().use_external_motion();
+  if (setup_.strong_symmetry) symmetry_normal_ = euler::symmetry_normals(fluid_->local());
   const auto& part = fluid_->part();
   const fem::SimplexMesh& lm = part.local;
   const int n_owned = part.plan.n_owned;
@@ -254,6 +257,7 @@ void DistributedCoupledModel::rhs_staged(double t, std::span<const double> y, st
     for (std::size_t k = 0; k < 3; ++k) md[3 * f + k] = vs_[3 * std::size_t(mesh_spring_[f]) + k];
   const std::size_t nf = fluid_->size();
   fluid_->rhs_staged(t, y.subspan(0, nf), ydot.subspan(0, nf), mode);  // step 3
+  if (!symmetry_normal_.empty()) euler::remove_normal_momentum(fluid_->fluid_block(), symmetry_normal_, ydot.subspan(0, nf));
   loads_on_rank0();                                                     // step 4
   // Steps 5-6 on rank 0; a structure that fails there fails on every rank (the others would
   // wait in the next evaluation's broadcast).
@@ -377,6 +381,48 @@ void DistributedCoupledModel::summarize(double t, std::span<const double> y, Sum
       s.declare({"steady_static_probe_uz"}, SummaryKind::diagnostic);
     }
   }
+}
+
+std::vector<FieldFile> DistributedCoupledModel::field_files(double t, std::span<const double> y) const {
+  const std::vector<double> fluid = fluid_->gather_on_rank0(y.subspan(0, fluid_->size()));
+  // The mesh block as (global node, x, y, z) per entry, gathered on rank 0.
+  const auto xm = mesh_.view(y);
+  std::vector<double> mine(4 * mesh_global_.size());
+  for (std::size_t f = 0; f < mesh_global_.size(); ++f) {
+    mine[4 * f] = double(mesh_global_[f]);
+    for (std::size_t k = 0; k < 3; ++k) mine[4 * f + 1 + k] = xm[3 * f + k];
+  }
+  const int n = int(mine.size()), ranks = comm_.size();
+  std::vector<int> counts(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks), 0);
+  MPI_Gather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_.comm());
+  for (int r = 1; r < ranks; ++r) offsets[std::size_t(r)] = offsets[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
+  std::vector<double> all(comm_.rank() == 0 ? std::size_t(offsets.back() + counts.back()) : 0);
+  MPI_Gatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0, comm_.comm());
+  std::vector<FieldFile> files;
+  parallel::all_or_none(comm_, [&] {
+    if (comm_.rank() != 0 || !writer_) return;
+    const CoupledModel& w = *writer_;
+    std::vector<double> ygv(w.layout().size(), 0.0);
+    const std::span<double> yg(ygv);
+    const auto yf = w.fluid_range().view(yg);
+    if (fluid.size() != yf.size()) throw std::logic_error("coupled field files: the gathered fluid is not the serial one");
+    std::copy(fluid.begin(), fluid.end(), yf.begin());
+    const auto ys = structure_range_.view(y);
+    std::copy(ys.begin(), ys.end(), w.structure_range().view(yg).begin());
+    w.work_block().view(yg)[0] = work_.view(y)[0];
+    // The serial mesh block: the spring mesh's free nodes (global ids) in its order.
+    const auto& free = w.springs().free_nodes();
+    std::map<int, std::size_t> entry;
+    for (std::size_t f = 0; f < free.size(); ++f) entry.emplace(free[f], f);
+    auto xg = w.mesh_block().view(yg);
+    if (all.size() != 4 * free.size()) throw std::logic_error("coupled field files: the gathered mesh is not the serial one");
+    for (std::size_t j = 0; j < all.size(); j += 4) {
+      const std::size_t f = entry.at(int(all[j]));
+      for (std::size_t k = 0; k < 3; ++k) xg[3 * f + k] = all[j + 1 + k];
+    }
+    files = w.field_files(t, yg);
+  });
+  return files;
 }
 
 }  // namespace dela::coupled

@@ -25,6 +25,8 @@
 //     rank 0's follower loads are the serial ones bit for bit (no Gauss-point sum in rank
 //     order);
 //  5.-6. rank 0: the plate rhs and dW_e/dt under those loads.
+// strong_symmetry (euler/symmetry.hpp) removes the normal momentum rate at the owned dofs after
+// step 3: an owned dof has all its faces on its rank, so its normal is the serial one.
 // Why rank 0 and not a replicated structure rhs: only rank 0 holds ydot of the structure,
 // every rank needs (q, v) for the wall anyway (the broadcast), and a reduce to one rank is
 // cheaper than an allreduce; the structure costs the others nothing.
@@ -64,8 +66,10 @@ namespace dela::coupled {
 class DistributedCoupledModel final : public Model {
  public:
   // `global`: the same setup on every rank. Throws std::invalid_argument (on every rank alike)
-  // for what the serial model or the distributed fluid refuses.
-  DistributedCoupledModel(CoupledSetup global, const parallel::Communicator& comm);
+  // for what the serial model or the distributed fluid refuses. `writer` (rank 0; null
+  // elsewhere): the serial model of the same case, which writes the field files.
+  DistributedCoupledModel(CoupledSetup global, const parallel::Communicator& comm,
+                          std::unique_ptr<const CoupledModel> writer = nullptr);
 
   std::optional<StateDistribution> distribution() const override;
   const StateLayout& layout() const override { return layout_; }
@@ -94,6 +98,10 @@ class DistributedCoupledModel final : public Model {
   std::vector<std::string> diagnostic_names() const override;
   void diagnostics(double t, std::span<const double> y, std::span<double> out) const override;
   void summarize(double t, std::span<const double> y, Summary& s) const override;
+  // The serial model's files (flow, plate) of the whole state, gathered on rank 0 (the
+  // fluid, and the mesh block by global node), written by the writer; collective, and empty
+  // off rank 0 (and without a writer).
+  std::vector<FieldFile> field_files(double t, std::span<const double> y) const override;
 
   // The serial relax_to_steady (steady_state.cpp) on ranks, collective: the same pseudo-time
   // march of the whole system, with the residual norms summed over the ranks and the
@@ -160,6 +168,8 @@ class DistributedCoupledModel final : public Model {
   std::vector<double> y_steady_;  // empty: start from the freestream
   std::vector<CoupledModel::SteadyRecord> steady_history_;
   double steady_static_probe_uz_ = NAN;  // the serial model's (the same on every rank) [m]
+  std::unique_ptr<const CoupledModel> writer_;  // rank 0: the serial model, for field_files
+  std::vector<double> symmetry_normal_;  // strong_symmetry: unit normal per local dof (else empty)
   std::vector<double> ysj_;  // rank 0: (q, v, W_e = 0) for the plate's Jacobian
   CsrMatrix Jp_;
   mutable std::vector<double> ys_, xs_, vs_, vp_, x_, v_, pw_, pw_sum_, halo_;

@@ -7,15 +7,18 @@
 
 namespace dela {
 
+// A distributed model's field_files is collective (core/model.hpp): every rank takes part in
+// every frame, and only the output rank (whose folder is enabled) gets files and writes them.
 void FieldSeries::observe(const Model& m, double t, std::span<const double> y) {
-  if (!(dt_ > 0.0) || !out_->enabled()) return;
+  if (!(dt_ > 0.0) || !(out_->enabled() || m.distribution())) return;
   const double x = (t - t0_) / dt_;
   const long k = std::lround(x);
   // frame times are output times (fields_dt a multiple of output_dt); checkpoint boundaries
   // and t_end in between are not frames
   if (k < next_ || std::abs(x - double(k)) > 1e-9 * std::max(1.0, x)) return;
   const std::vector<FieldFile> files = m.field_files(t, y);
-  if (files.empty()) return;  // a model without fields: no frames to count
+  next_ = k + 1;
+  if (files.empty()) return;  // a model without fields (or another rank): no frames to count
   char stem[32];
   std::snprintf(stem, sizeof stem, "_%05ld.vtu", k);
   for (const FieldFile& f : files) {
@@ -23,13 +26,12 @@ void FieldSeries::observe(const Model& m, double t, std::span<const double> y) {
     out_->write(file, f.text);
     series_[f.name].emplace_back(t, file);
   }
-  next_ = k + 1;
   ++frames_;
   write_collections();
 }
 
 void FieldSeries::final(const Model& m, double t, std::span<const double> y) const {
-  if (!out_->enabled()) return;
+  if (!(out_->enabled() || m.distribution())) return;
   for (const FieldFile& f : m.field_files(t, y)) out_->write(f.name + ".vtu", f.text);
 }
 

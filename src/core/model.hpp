@@ -186,7 +186,8 @@ class Model {
   virtual void post_step(double /*t*/, std::span<const double> /*y*/) {}
   // The model's field files at (t, y) (the coupled model: its fluid and its plate), which the
   // transient analysis writes for the final (or last good) state and every run.fields_dt
-  // (core/field_series.hpp); none by default.
+  // (core/field_series.hpp); none by default. A distributed model's is collective: every rank
+  // calls it with its part of y, and the files come back on the output rank (rank 0) only.
   virtual std::vector<FieldFile> field_files(double /*t*/, std::span<const double> /*y*/) const { return {}; }
 
   // --- Frozen part for the native multistage integrator ------------------------------

@@ -55,12 +55,13 @@ if(DELA_MPI)
                        --euler_steady.irs_epsilon=0.5 --euler_steady.irs_sweeps=2 --integrator.cfl=2.5
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       set_tests_properties(mpi_steady_np${np} mpi_steady_smoothed_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
-      # The coupled model on ranks: the coarse panel case cut short, fixed-step native scheme.
+      # The coupled model on ranks: the coarse panel case cut short, fixed-step native scheme,
+      # with field frames (fields/, the .pvd series, flow.vtu and plate.vtu written by rank 0).
       add_test(NAME mpi_coupled_run_np${np}
                COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
                        ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/coupled_panel_euler.cfg
                        ${CMAKE_BINARY_DIR}/tests/mpi_coupled_run_np${np} --run.t_end=0.004 --run.output_dt=0.001
-                       --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=1e-4
+                       --run.fields_dt=0.002 --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=1e-4
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       # The case's own adaptive Dormand-Prince (global error norms: the ranks step together).
       add_test(NAME mpi_coupled_adaptive_np${np}
@@ -123,6 +124,14 @@ if(DELA_MPI)
                        --run.t_end=2e-4 --run.output_dt=1e-4
                        --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=4e-6
                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      # The same wing with the strong symmetry condition (euler/symmetry.hpp) at its root.
+      add_test(NAME mpi_coupled_wing_strong_symmetry_np${np}
+               COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/mpi_run_compare.py $<TARGET_FILE:dela>
+                       ${MPIEXEC_EXECUTABLE} ${np} ${CMAKE_SOURCE_DIR}/input/coupled_m6_plate_wing.cfg
+                       ${CMAKE_BINARY_DIR}/tests/mpi_coupled_wing_strong_symmetry_np${np} --euler_mesh.h=4
+                       --coupled_wing.far_field=8 --coupled.strong_symmetry=true --run.t_end=2e-4 --run.output_dt=1e-4
+                       --integrator.method=multistage --integrator.table=SEBER_BENDIKSEN_4STAGE --integrator.dt=4e-6
+               WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
       # coupled.start = steady on ranks: the panel loaded by 1 % over p_inf below the plate,
       # relaxed to 5e-2 (the serial march's pseudo-steps, global norms), then 1e-3 s of the run.
       add_test(NAME mpi_coupled_steady_np${np}
@@ -171,6 +180,7 @@ if(DELA_MPI)
       set_tests_properties(mpi_steady_interrupt_np${np} mpi_transient_interrupt_np${np} PROPERTIES LABELS "mpi" TIMEOUT 200)
       set_tests_properties(mpi_coupled_run_np${np} mpi_coupled_adaptive_np${np} mpi_coupled_restart_np${np}
                            mpi_coupled_imex_np${np} mpi_coupled_imex_restart_np${np} mpi_coupled_wing_np${np}
+                           mpi_coupled_wing_strong_symmetry_np${np}
                            mpi_coupled_steady_np${np} mpi_coupled_steady_static_np${np} PROPERTIES LABELS "mpi" TIMEOUT 300)
       # Per-rank checkpoints: a restart on N ranks equals the uninterrupted N-rank run (bit for
       # bit, fixed-step multistage scheme), and a checkpoint of another rank count is refused.

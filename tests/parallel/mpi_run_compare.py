@@ -4,8 +4,8 @@
 usage: mpi_run_compare.py DELA MPIEXEC NP CASE WORKDIR [--override ...]
 
 Checks: the same exit code (0, or 2 for a steady run stopped at max_iterations) and files;
-history.csv, convergence.csv (but its wall-clock column), wall_cp.csv, flow.vtu agree number by
-number to 1e-11 relative (the files print 12 significant digits, so two runs whose sums differ
+history.csv, convergence.csv (but its wall-clock column), wall_cp.csv, flow.vtu (and a coupled
+case's plate.vtu, fields/ frames and .pvd collections) agree number by number to 1e-11 relative (the files print 12 significant digits, so two runs whose sums differ
 only in order can differ in the last printed digit), summary.json (17 digits) to 1e-12, so a
 steady run stops at the same iteration; with --euler.vtu=pieces, flow.pvtu's pieces hold every
 cell of the serial flow.vtu once, with its values (mpi_pvtu.py); then bad input (more ranks
@@ -55,13 +55,16 @@ files = sorted(f for f in os.listdir(ser) if f != "run_info.json")
 expected = files
 if pieces:
     expected = sorted([f for f in files if f != "flow.vtu"] + ["flow.pvtu"] + [f"flow_{r}.vtu" for r in range(int(nranks))])
-if os.path.basename(case).startswith("coupled"):
-    # the coupled model's field files are written by serial runs only (distributed_config.cpp)
-    expected = [f for f in expected if f not in ("flow.vtu", "plate.vtu")]
 if sorted(f for f in os.listdir(par) if f != "run_info.json") != expected:
     failures.append(f"files differ: {expected} vs {sorted(os.listdir(par))}")
-for f in ("history.csv", "convergence.csv", "wall_cp.csv", "flow.vtu"):
-    if f in files and os.path.exists(os.path.join(par, f)):
+# the coupled model's field files (plate.vtu, run.fields_dt's frames and .pvd collections):
+# rank 0 writes the serial model's files of the gathered state
+frames = sorted(os.listdir(os.path.join(ser, "fields"))) if os.path.isdir(os.path.join(ser, "fields")) else []
+if frames and sorted(os.listdir(os.path.join(par, "fields"))) != frames:
+    failures.append(f"fields/ differs: {frames} vs {sorted(os.listdir(os.path.join(par, 'fields')))}")
+field_files = [f for f in files if f.endswith(".pvd") or f == "plate.vtu"] + [os.path.join("fields", f) for f in frames]
+for f in ["history.csv", "convergence.csv", "wall_cp.csv", "flow.vtu"] + field_files:
+    if f in files + field_files and os.path.exists(os.path.join(par, f)):
         a, b = open(os.path.join(ser, f)).read(), open(os.path.join(par, f)).read()
         if f == "convergence.csv":
             a, b = without_wall_clock(a), without_wall_clock(b)
