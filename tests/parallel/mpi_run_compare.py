@@ -63,12 +63,51 @@ frames = sorted(os.listdir(os.path.join(ser, "fields"))) if os.path.isdir(os.pat
 if frames and sorted(os.listdir(os.path.join(par, "fields"))) != frames:
     failures.append(f"fields/ differs: {frames} vs {sorted(os.listdir(os.path.join(par, 'fields')))}")
 field_files = [f for f in files if f.endswith(".pvd") or f == "plate.vtu"] + [os.path.join("fields", f) for f in frames]
+coupled = os.path.basename(case).startswith("coupled")
+# A coupled case's fluid files: the state arrays (rho, velocity, p, mesh_velocity, the points)
+# relative to each array's largest |value|, as the coupled history's columns below (its
+# velocities and pressures are of order 1e2, its small components carry the absolute round-off
+# of those); Mach, Cp and entropy are functions of them (entropy a difference of two O(1)
+# numbers: its round-off is absolute). After a steady start (coupled.start = steady, 1400
+# pseudo-steps relaxed to a few %) the fluid state carries the relaxation's round-off, as its
+# residuals do (below): measured 1.1-1.3e-9 (relax) and 0.5-1.1e-10 (static) of the velocity's
+# scale on 2 and 3 ranks; the other coupled runs at most 5e-12 (dirk with gmres).
+VTU_ARRAY = re.compile(r'<DataArray([^>]*)>([^<]*)</DataArray>')
+VTU_NAME = re.compile(r'Name="([^"]+)"')
+STATE_ARRAYS = ("rho", "velocity", "p", "mesh_velocity", None)  # None: the points
+vtu_tol = 1e-8 if "--coupled.start=steady" in overrides else 1e-11
+
+
+def compare_flow_arrays(name, a, b):
+    arrays = [{}, {}]
+    for arr, t in zip(arrays, (a, b)):
+        for m in VTU_ARRAY.finditer(t):
+            n = VTU_NAME.search(m.group(1))
+            arr.setdefault(n.group(1) if n else None, [float(v) for v in m.group(2).split()])
+    worst, where = 0.0, ""
+    for k in STATE_ARRAYS:
+        x, y = arrays[0].get(k), arrays[1].get(k)
+        if x is None or y is None or len(x) != len(y):
+            failures.append(f"{name}: array {k or 'Points'} missing or of another length with {nranks} ranks")
+            continue
+        scale = max(abs(v) for v in x) or 1.0
+        d = max(abs(u - v) for u, v in zip(x, y)) / scale
+        if d >= worst:
+            worst, where = d, k or "Points"
+    print(f"{name}: state arrays, worst difference relative to the array's scale {worst:.3g} ({where})")
+    if worst > vtu_tol:
+        failures.append(f"{name}: {where} differs by {worst:.3g} of its scale > {vtu_tol:g}")
+
+
 for f in ["history.csv", "convergence.csv", "wall_cp.csv", "flow.vtu"] + field_files:
     if f in files + field_files and os.path.exists(os.path.join(par, f)):
         a, b = open(os.path.join(ser, f)).read(), open(os.path.join(par, f)).read()
         if f == "convergence.csv":
             a, b = without_wall_clock(a), without_wall_clock(b)
-        compare_numbers(f, a, b)
+        if coupled and os.path.basename(f).startswith("flow") and f.endswith(".vtu"):
+            compare_flow_arrays(f, a, b)
+        else:
+            compare_numbers(f, a, b)
 if pieces and "flow.vtu" in files:
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import mpi_pvtu

@@ -18,7 +18,9 @@
 # ARK436L2SA, rtol 1e-3, cfl 10; 7x faster than RK4 at 6e-6 s, sigma the same to 3e-4 1/s), and
 # ff12i_hH: fluid h = H (any value) at 12.4 c_r with that integrator; ssR_hH: far field R c_r,
 # fluid h = H, that integrator and coupled.strong_symmetry = true (euler/symmetry.hpp); ss_30k:
-# the 30k case with strong symmetry (THREADS threads, default 1);
+# the 30k case with strong symmetry (THREADS threads, default 1); session 18's remeshing study:
+# ss12.4_hH at H and H +- 2 % (the same size field, a new unstructured mesh), drawn with
+# plot_mesh_study.py OUT 12.4 results/fluid_mesh_study.png (README.md, session 18);
 # finished runs (summary.json present) are not run again. One run at a time, one thread. DELA
 # (default build/bin/dela) is the executable.
 mkdir -p "$1"
