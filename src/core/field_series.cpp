@@ -10,12 +10,13 @@ namespace dela {
 // A distributed model's field_files is collective (core/model.hpp): every rank takes part in
 // every frame, and only the output rank (whose folder is enabled) gets files and writes them.
 void FieldSeries::observe(const Model& m, double t, std::span<const double> y) {
-  if (!(dt_ > 0.0) || !(out_->enabled() || m.distribution())) return;
+  if (!(dt_ > 0.0)) return;
   const double x = (t - t0_) / dt_;
   const long k = std::lround(x);
   // frame times are output times (fields_dt a multiple of output_dt); checkpoint boundaries
   // and t_end in between are not frames
   if (k < next_ || std::abs(x - double(k)) > 1e-9 * std::max(1.0, x)) return;
+  if (!(out_->enabled() || m.distribution())) return;
   const std::vector<FieldFile> files = m.field_files(t, y);
   next_ = k + 1;
   if (files.empty()) return;  // a model without fields (or another rank): no frames to count

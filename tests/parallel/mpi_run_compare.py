@@ -72,28 +72,26 @@ coupled = os.path.basename(case).startswith("coupled")
 # pseudo-steps relaxed to a few %) the fluid state carries the relaxation's round-off, as its
 # residuals do (below): measured 1.1-1.3e-9 (relax) and 0.5-1.1e-10 (static) of the velocity's
 # scale on 2 and 3 ranks; the other coupled runs at most 5e-12 (dirk with gmres).
-VTU_ARRAY = re.compile(r'<DataArray([^>]*)>([^<]*)</DataArray>')
-VTU_NAME = re.compile(r'Name="([^"]+)"')
-STATE_ARRAYS = ("rho", "velocity", "p", "mesh_velocity", None)  # None: the points
+STATE_ARRAYS = ("rho", "velocity", "p", "mesh_velocity", "Points")
 vtu_tol = 1e-8 if "--coupled.start=steady" in overrides else 1e-11
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpi_pvtu  # noqa: E402  (its VTU reader)
 
 
-def compare_flow_arrays(name, a, b):
-    arrays = [{}, {}]
-    for arr, t in zip(arrays, (a, b)):
-        for m in VTU_ARRAY.finditer(t):
-            n = VTU_NAME.search(m.group(1))
-            arr.setdefault(n.group(1) if n else None, [float(v) for v in m.group(2).split()])
+def compare_flow_arrays(name):
     worst, where = 0.0, ""
+    (sp, _, sf), (pp, _, pf) = (mpi_pvtu.read_vtu(os.path.join(d, name)) for d in (ser, par))
+    sf["Points"] = [[float(v) for v in x.split()] for x in sp]
+    pf["Points"] = [[float(v) for v in x.split()] for x in pp]
     for k in STATE_ARRAYS:
-        x, y = arrays[0].get(k), arrays[1].get(k)
+        x, y = sf.get(k), pf.get(k)
         if x is None or y is None or len(x) != len(y):
-            failures.append(f"{name}: array {k or 'Points'} missing or of another length with {nranks} ranks")
+            failures.append(f"{name}: array {k} missing or of another length with {nranks} ranks")
             continue
-        scale = max(abs(v) for v in x) or 1.0
-        d = max(abs(u - v) for u, v in zip(x, y)) / scale
+        scale = max(abs(v) for r in x for v in r) or 1.0
+        d = max(abs(u - v) for r, q in zip(x, y) for u, v in zip(r, q)) / scale
         if d >= worst:
-            worst, where = d, k or "Points"
+            worst, where = d, k
     print(f"{name}: state arrays, worst difference relative to the array's scale {worst:.3g} ({where})")
     if worst > vtu_tol:
         failures.append(f"{name}: {where} differs by {worst:.3g} of its scale > {vtu_tol:g}")
@@ -105,12 +103,10 @@ for f in ["history.csv", "convergence.csv", "wall_cp.csv", "flow.vtu"] + field_f
         if f == "convergence.csv":
             a, b = without_wall_clock(a), without_wall_clock(b)
         if coupled and os.path.basename(f).startswith("flow") and f.endswith(".vtu"):
-            compare_flow_arrays(f, a, b)
+            compare_flow_arrays(f)
         else:
             compare_numbers(f, a, b)
 if pieces and "flow.vtu" in files:
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-    import mpi_pvtu
     failures += mpi_pvtu.compare(os.path.join(ser, "flow.vtu"), os.path.join(par, "flow.pvtu"))
 s, p = (json.load(open(os.path.join(d, "summary.json"))) for d in (ser, par))
 # (a coupled case's steady-start residuals are checked below, relative to themselves)
